@@ -294,3 +294,79 @@ TEST_CASE("Shear: a nonlinear fit that does not converge names the curve")
                                            "not converge in 1 iterations"),
                          tyrelab::NumericalError);
 }
+
+namespace {
+
+// (B2) at the residual strength plus a peak that rises after the initial-slope window and has
+// decayed (below 1e-9 of tau) over the second half of the travel: the shape of a dense sand,
+// or of the SPH box's overshoot (docs/soil-tests.md).
+ShearBoxData peakedShearBox(const ShearSoil& soil, double overshoot)
+{
+    const Sampling sampling;
+    ShearBoxData data = shearBox(soil, sampling);
+    const double j0 = 3e-3, width = 4e-3;  // the peak's start and rise, m
+    for (ShearBoxSample& s : data.samples) {
+        const double tau_r = specFor(soil, s.normal_pressure).tau_max;
+        const double x = std::max(0.0, s.shear_displacement - j0) / width;
+        s.shear_stress += overshoot * tau_r * x * x * std::exp(2.0 * (1.0 - x));
+    }
+    return data;
+}
+
+}  // namespace
+
+TEST_CASE("Shear: the residual strength of curves that peak and soften recovers the soil's c and phi")
+{
+    const ShearSoil soil;
+    const ShearBoxData data = peakedShearBox(soil, 0.3);
+    ShearIdentificationOptions residual;
+    residual.strength = ShearStrength::Residual;
+    const ShearIdentification r = identifyShear(data, residual);
+    CHECK(r.strength == ShearStrength::Residual);
+    // The bump's tail over the second half is below 2e-6 of tau_r.
+    CHECK(r.c == doctest::Approx(soil.c).epsilon(1e-4));
+    CHECK(r.phi_deg == doctest::Approx(soil.phi_deg).epsilon(1e-5));
+    CHECK(r.r2_strength == doctest::Approx(1.0).epsilon(1e-12));
+    // The initial-slope window (tau <= tau_r / 2, j < 2.2 mm) lies before the peak: K exact too.
+    CHECK(r.K0 == doctest::Approx(soil.K0).epsilon(1e-5));
+    CHECK(r.K_slope == doctest::Approx(soil.K_slope).epsilon(1e-4));
+    for (const NormalPressureFit& fit : r.per_pressure) {
+        const double tau_r = specFor(soil, fit.normal_pressure).tau_max;
+        CHECK(fit.tau_max == fit.residual);
+        CHECK(fit.residual == doctest::Approx(tau_r).epsilon(2e-6));
+        // The peak near the bump's top at j = 7 mm, where (B2) has not yet reached tau_r.
+        CHECK(fit.peak > 1.15 * tau_r);
+        CHECK(fit.peak < 1.3 * tau_r);
+        CHECK(fit.residual_points == 161);  // j = 40, 40.25, …, 80 mm
+    }
+
+    // The spec's rule takes the maxima: 15-30 % too strong (measured c 1.74 times, tan(phi)
+    // 1.19 times the soil's).
+    const ShearIdentification peak = identifyShear(data);
+    CHECK(peak.c > 1.5 * soil.c);
+    CHECK(peak.tan_phi > 1.1 * std::tan(soil.phi_deg * std::numbers::pi / 180.0));
+
+    // Nonlinear fit at the residual strength: tau_max held, only K fitted to the whole curve
+    // (the peak pulls it, but it stays near the initial slope's and positive).
+    residual.method = ShearModulusMethod::NonlinearFit;
+    const ShearIdentification fitted = identifyShear(data, residual);
+    CHECK(fitted.c == r.c);
+    CHECK(fitted.phi_deg == r.phi_deg);
+    for (std::size_t i = 0; i < fitted.per_pressure.size(); ++i) {
+        const NormalPressureFit& fit = fitted.per_pressure[i];
+        REQUIRE(fit.nonlinear_fit);
+        CHECK(fit.tau_max == fit.residual);
+        CHECK(fit.K > 0.5 * r.per_pressure[i].K);
+        CHECK(fit.K < 2.0 * r.per_pressure[i].K);
+    }
+}
+
+TEST_CASE("Shear: a residual window outside 0 < w <= 1 is refused")
+{
+    for (double window : {0.0, -0.1, 1.5}) {
+        ShearIdentificationOptions options;
+        options.strength = ShearStrength::Residual;
+        options.residual_window = window;
+        checkInputError([&] { identifyShear(shearBox({}), options); }, {"residual_window must be in (0, 1]"});
+    }
+}

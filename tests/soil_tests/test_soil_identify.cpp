@@ -53,7 +53,8 @@ TEST_CASE("soil.identify from SPH tests, FE sinkage beside: all seven parameters
            {"sinkage", 0.012}, {"periods", 10}}},
          {"compare_sinkage", {{"box", {0.18, 0.18, 0.18}}, {"divisions", {9, 9, 8}}, {"grading", {1, 1, 1}}, {"sinkage", 0.012}}},
          {"shear_box",
-          {{"method", "sph"}, {"normal_pressures", {50e3, 150e3}}, {"spacing", 0.04}, {"shear_displacement", 0.02}}}},
+          {{"method", "sph"}, {"normal_pressures", {50e3, 150e3}}, {"spacing", 0.04}, {"shear_displacement", 0.02}}},
+         {"identify_shear", {{"strength", "residual"}}}},
         json{"soil", "sph", "explicit", "meshing", "materials", "solid_elements", "soil_materials", "contact", "identify"});
     REQUIRE_MESSAGE(r.code == 0, r.output);
     const auto soil = json::parse(std::ifstream(r.dir / "soil.json"));
@@ -61,11 +62,15 @@ TEST_CASE("soil.identify from SPH tests, FE sinkage beside: all seven parameters
     const auto s = r.summary();
     CHECK(s["compare_sinkage"]["method"] == "fe");
     for (const char* key : {"n", "k_c", "k_phi", "r2", "fit_rms"}) CHECK(s["compare_sinkage"].contains(key));
-    // The identified strength against the law's own simple-shear strength (SPH box: within 25 %).
+    // The identified strength against the law's own simple-shear strength (SPH box of 40 mm
+    // particles sheared 20 mm, residual strength of the second half of the travel: measured
+    // +10 % at 50 kPa, -15 % at 150 kPa; the peaks gave +22 % and -4.4 %). The README example's
+    // finer travel does better (docs/soil-tests.md).
+    CHECK(r.summary()["shear_strength"] == "residual");
     const double tanPhi = std::tan(soil["phi_deg"].get<double>() * std::numbers::pi / 180.0);
     for (const auto& m : s["material_strength"])
         CHECK(soil["c"].get<double>() + m["normal_pressure"].get<double>() * tanPhi ==
-              doctest::Approx(m["shear_strength"].get<double>()).epsilon(0.25));
+              doctest::Approx(m["shear_strength"].get<double>()).epsilon(0.2));
     // Bekker exponents of a bearing soil by either method: between linear-elastic-like 1 and
     // rigid-plastic 0 (measured 0.72 SPH, 0.87 FE; 0.73 and 0.66 in the README example).
     for (const double n : {soil["n"].get<double>(), s["compare_sinkage"]["n"].get<double>()}) {
@@ -75,7 +80,7 @@ TEST_CASE("soil.identify from SPH tests, FE sinkage beside: all seven parameters
     CHECK(std::filesystem::exists(r.dir / "identify_bekker_compare" / "curves.csv"));
 }
 
-TEST_CASE("soil.identify bad input: one radius, soil given twice, a second sinkage test with one radius or a key of the other method")
+TEST_CASE("soil.identify bad input: one radius, soil given twice, a second sinkage test with one radius, a key of the other method, bad identify_shear keys")
 {
     auto r = runSoilTest("identify_one_radius",
                          {{"type", "soil.identify"}, {"soil", "hd_wet_sand"}, {"plate_sinkage", {{"plate_radii", {0.1}}}}});
@@ -99,4 +104,14 @@ TEST_CASE("soil.identify bad input: one radius, soil given twice, a second sinka
     CHECK(r.code == 2);
     CHECK(r.output.find("/analysis/compare_sinkage/spacing: is a key of method sph only") != std::string::npos);
     CHECK_FALSE(std::filesystem::exists(r.dir));
+    // identify.shear runs last, on the shear box's table: its keys are refused before any test runs.
+    for (const auto& [keys, where] : {std::pair{json{{"strength", "plateau"}}, "/analysis/identify_shear/strength"},
+                                      std::pair{json{{"residual_window", 0.0}}, "/analysis/identify_shear/residual_window"},
+                                      std::pair{json{{"data", "x.csv"}}, "/analysis/identify_shear/data: is set by soil.identify"},
+                                      std::pair{json{{"strenght", "peak"}}, "/analysis/identify_shear"}}) {
+        r = runSoilTest("identify_shear_keys", {{"type", "soil.identify"}, {"soil", "hd_wet_sand"}, {"identify_shear", keys}});
+        CHECK(r.code == 2);
+        CHECK_MESSAGE(r.output.find(where) != std::string::npos, r.output);
+        CHECK_FALSE(std::filesystem::exists(r.dir));
+    }
 }

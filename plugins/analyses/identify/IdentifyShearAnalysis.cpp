@@ -23,6 +23,16 @@ ParamSet IdentifyShearAnalysis::params()
         .min(0.0, true)
         .max(1.0, true)
         .withDefault(0.5);
+    p.string("strength",
+             "which strength of each curve is tau_max of (B2): peak (its maximum, the spec rule) or residual "
+             "(its mean over the last residual_window of the travel, for curves that peak and soften; "
+             "with K_method nonlinear_fit only K is fitted then)")
+        .oneOf({"peak", "residual"})
+        .withDefault("peak");
+    p.number("residual_window", "strength residual: the final fraction of each curve's travel averaged")
+        .min(0.0, true)
+        .max(1.0)
+        .withDefault(0.5);
     return p;
 }
 
@@ -37,6 +47,8 @@ IdentifyShearAnalysis::IdentifyShearAnalysis(const ConfigNode& node)
     options_.method = node.string("K_method") == "nonlinear_fit" ? ShearModulusMethod::NonlinearFit
                                                                   : ShearModulusMethod::InitialSlope;
     options_.initial_fraction = node.number("initial_fraction");
+    options_.strength = node.string("strength") == "residual" ? ShearStrength::Residual : ShearStrength::Peak;
+    options_.residual_window = node.number("residual_window");
 }
 
 void IdentifyShearAnalysis::run(RunContext& ctx)
@@ -50,9 +62,11 @@ void IdentifyShearAnalysis::run(RunContext& ctx)
     s["r2_strength"] = r.r2_strength;
     s["r2_K"] = r.r2_K;
     s["K_method"] = r.method == ShearModulusMethod::NonlinearFit ? "nonlinear_fit" : "initial_slope";
+    s["strength"] = r.strength == ShearStrength::Residual ? "residual" : "peak";
     s["per_pressure"] = json::array();
     for (const auto& f : r.per_pressure) {
-        json e = {{"normal_pressure", f.normal_pressure}, {"tau_max", f.tau_max}, {"K", f.K},
+        json e = {{"normal_pressure", f.normal_pressure}, {"tau_max", f.tau_max}, {"peak", f.peak},
+                  {"residual", f.residual}, {"residual_points", f.residual_points}, {"K", f.K},
                   {"points", f.points}, {"initial_points", f.initial_points}, {"r2", f.r2}};
         if (f.nonlinear_fit) {
             e["fit_iterations"] = f.nonlinear_fit->iterations;

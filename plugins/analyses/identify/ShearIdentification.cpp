@@ -40,24 +40,39 @@ void checkSample(const std::string& source, const ShearBoxSample& s)
 // (B2) on one curve, with tau_max and K as they are identified.
 double janosi(double tau_max, double K, double j) { return tau_max * (1.0 - std::exp(-j / K)); }
 
-// Step 1, initial-slope rule of the header: tau_max = maximum, and y = −ln(1 − tau/tau_max)
-// fitted as j/K through the origin over the leading samples with tau ≤ f·tau_max.
-NormalPressureFit fitInitialSlope(const std::string& source, const Curve& curve, double fraction)
+// Step 1, initial-slope rule of the header: tau_max = the chosen strength (maximum, or the
+// residual mean), and y = −ln(1 − tau/tau_max) fitted as j/K through the origin over the
+// leading samples with tau ≤ f·tau_max. With a residual below the peak the window still ends
+// at the first sample above f·tau_max, on the rising branch.
+NormalPressureFit fitInitialSlope(const std::string& source, const Curve& curve,
+                                  const ShearIdentificationOptions& options)
 {
+    const double fraction = options.initial_fraction;
     NormalPressureFit fit;
     fit.normal_pressure = curve.key;
     fit.points = curve.samples.size();
     fit.first_row = curve.samples.front().row;
     fit.last_row = curve.samples.back().row;
-    fit.tau_max = std::max_element(curve.samples.begin(), curve.samples.end(),
-                                   [](const ShearBoxSample& a, const ShearBoxSample& b) {
-                                       return a.shear_stress < b.shear_stress;
-                                   })->shear_stress;
+    fit.peak = std::max_element(curve.samples.begin(), curve.samples.end(),
+                                [](const ShearBoxSample& a, const ShearBoxSample& b) {
+                                    return a.shear_stress < b.shear_stress;
+                                })->shear_stress;
+    const double j_start = (1.0 - options.residual_window) * curve.samples.back().shear_displacement;
+    double sum = 0.0;
+    for (const ShearBoxSample& s : curve.samples)
+        if (s.shear_displacement >= j_start) {
+            sum += s.shear_stress;
+            ++fit.residual_points;
+        }
+    fit.residual = sum / static_cast<double>(fit.residual_points);
+    const bool residual = options.strength == ShearStrength::Residual;
+    fit.tau_max = residual ? fit.residual : fit.peak;
     if (!(fit.tau_max > 0.0))
         throw InputError::at(source, curve.rows(),
                              "a positive shear stress on " + curveName(curve) +
-                                 " (its maximum is tau_max of (B2))",
-                             "maximum tau = " + quantity(fit.tau_max, "Pa"));
+                                 (residual ? " over its residual window (its mean is tau_max of (B2))"
+                                           : " (its maximum is tau_max of (B2))"),
+                             (residual ? "mean tau = " : "maximum tau = ") + quantity(fit.tau_max, "Pa"));
 
     std::vector<double> j;
     std::vector<double> y;
@@ -87,33 +102,36 @@ NormalPressureFit fitInitialSlope(const std::string& source, const Curve& curve,
 }
 
 // Nonlinear option of step 1: least squares of (B2) on the whole curve, started from the
-// initial-slope estimate. Parameters x = (ln(tau_max/tau_max0), ln(K/K0)) are O(1) and
-// keep tau_max, K > 0, which the solver's relative step test needs and (B2) requires.
-void fitNonlinear(const std::string& source, const Curve& curve,
-                  const numerics::LevenbergMarquardtOptions& solver, NormalPressureFit& fit)
+// initial-slope estimate. Parameters x = (ln(K/K0), ln(tau_max/tau_max0)) are O(1) and
+// keep tau_max, K > 0, which the solver's relative step test needs and (B2) requires. With the
+// residual strength tau_max stays the residual and only K is fitted (x = ln(K/K0)): the peak
+// would otherwise pull tau_max above the strength the soil keeps.
+void fitNonlinear(const std::string& source, const Curve& curve, const ShearIdentificationOptions& options,
+                  NormalPressureFit& fit)
 {
     const double tau_start = fit.tau_max;
     const double K_start = fit.K;
-    const auto residual = [&curve, tau_start, K_start](const Eigen::VectorXd& x, Eigen::VectorXd& r,
-                                                       Eigen::MatrixXd& jacobian) {
-        const double tau_max = tau_start * std::exp(x(0));
-        const double K = K_start * std::exp(x(1));
+    const bool fit_strength = options.strength == ShearStrength::Peak;
+    const auto residual = [&curve, tau_start, K_start, fit_strength](
+                              const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::MatrixXd& jacobian) {
+        const double K = K_start * std::exp(x(0));
+        const double tau_max = fit_strength ? tau_start * std::exp(x(1)) : tau_start;
         const auto m = static_cast<Eigen::Index>(curve.samples.size());
         r.resize(m);
-        jacobian.resize(m, 2);
+        jacobian.resize(m, x.size());
         for (Eigen::Index i = 0; i < m; ++i) {
             const ShearBoxSample& s = curve.samples[static_cast<std::size_t>(i)];
             const double decay = std::exp(-s.shear_displacement / K);
             r(i) = tau_max * (1.0 - decay) - s.shear_stress;
-            jacobian(i, 0) = tau_max * (1.0 - decay);
-            jacobian(i, 1) = -tau_max * decay * s.shear_displacement / K;
+            jacobian(i, 0) = -tau_max * decay * s.shear_displacement / K;
+            if (fit_strength) jacobian(i, 1) = tau_max * (1.0 - decay);
         }
     };
     try {
         const numerics::LevenbergMarquardtResult result =
-            numerics::levenbergMarquardt(residual, Eigen::Vector2d::Zero(), solver);
-        fit.tau_max = tau_start * std::exp(result.parameters(0));
-        fit.K = K_start * std::exp(result.parameters(1));
+            numerics::levenbergMarquardt(residual, Eigen::VectorXd::Zero(fit_strength ? 2 : 1), options.solver);
+        fit.K = K_start * std::exp(result.parameters(0));
+        if (fit_strength) fit.tau_max = tau_start * std::exp(result.parameters(1));
         fit.nonlinear_fit = result.convergence;
     } catch (const NumericalError& e) {
         throw NumericalError(source + ": " + curve.rows() + ": nonlinear fit of (B2) to " +
@@ -181,6 +199,9 @@ ShearIdentification identifyShear(const ShearBoxData& data, const ShearIdentific
     if (!(options.initial_fraction > 0.0 && options.initial_fraction < 1.0))
         throw InputError("shear identification: initial_fraction must be in (0, 1), found " +
                          quantity(options.initial_fraction, ""));
+    if (!(options.residual_window > 0.0 && options.residual_window <= 1.0))
+        throw InputError("shear identification: residual_window must be in (0, 1], found " +
+                         quantity(options.residual_window, ""));
     for (const ShearBoxSample& s : data.samples) checkSample(data.source, s);
     const auto curves = splitIntoCurves(
         data.source, data.samples, [](const ShearBoxSample& s) { return s.normal_pressure; },
@@ -188,13 +209,14 @@ ShearIdentification identifyShear(const ShearBoxData& data, const ShearIdentific
 
     ShearIdentification result;
     result.method = options.method;
+    result.strength = options.strength;
     std::vector<double> pressure;
     std::vector<double> tau_max;
     std::vector<double> K;
     for (const Curve& curve : curves) {
-        NormalPressureFit fit = fitInitialSlope(data.source, curve, options.initial_fraction);
+        NormalPressureFit fit = fitInitialSlope(data.source, curve, options);
         if (options.method == ShearModulusMethod::NonlinearFit)
-            fitNonlinear(data.source, curve, options.solver, fit);
+            fitNonlinear(data.source, curve, options, fit);
         fit.r2 = goodnessOfFit(curve, fit);
         pressure.push_back(fit.normal_pressure);
         tau_max.push_back(fit.tau_max);

@@ -8,6 +8,10 @@
 //   1. per pressure: tau_max = plateau (maximum) of the curve, and K from the initial slope
 //      dtau/dj (j → 0) = tau_max / K — or, as an option, tau_max and K fitted together by
 //      nonlinear least squares of (B2) on the whole curve;
+//      as another option (`strength` Residual), tau_max = the residual strength, the mean of tau
+//      over the last part of the travel: for curves that peak and then soften to a steady
+//      flow (dense sand, and the SPH box's overshoot, docs/soil-tests.md), where (B2), which
+//      never falls, should carry the strength the soil keeps under large slip;
 //   2. c, tan(phi) by linear regression of tau_max on p;
 //   3. K0, gamma by linear regression of K on p.
 //
@@ -50,11 +54,22 @@ struct ShearBoxData {
 
 enum class ShearModulusMethod {
     InitialSlope,  // tau_max = maximum of the curve, K from the linearised initial slope
-    NonlinearFit,  // tau_max and K fitted to the whole curve, started from InitialSlope
+    NonlinearFit,  // K (and tau_max, strength Peak) fitted to the whole curve, started from InitialSlope
+};
+
+// Which strength of a curve becomes tau_max of (B2). With NonlinearFit, Peak fits tau_max and
+// K together (started from the maximum); Residual keeps tau_max at the residual and fits K.
+enum class ShearStrength {
+    Peak,      // the maximum (terramechanics.md: "tau_max = plateau (maximum) of the curve")
+    Residual,  // the mean of tau over the samples with j >= (1 − residual_window)·j_end
 };
 
 struct ShearIdentificationOptions {
     ShearModulusMethod method = ShearModulusMethod::InitialSlope;
+    ShearStrength strength = ShearStrength::Peak;
+    // Residual: the final part of each curve's travel averaged, 0 < w <= 1; 0.5 is the second
+    // half, as soil.shear_box's residual_shear_stress.
+    double residual_window = 0.5;
     // Window of the initial-slope estimate: leading samples with tau ≤ f·tau_max, 0 < f < 1.
     // Larger f uses more points (less scatter in K) but with more amplified noise.
     double initial_fraction = 0.5;
@@ -67,7 +82,10 @@ struct NormalPressureFit {
     std::size_t points = 0;
     std::size_t first_row = 0;  // source rows of the curve's first and last sample
     std::size_t last_row = 0;
-    double tau_max = 0.0;            // [Pa]
+    double tau_max = 0.0;            // [Pa], the strength (B2) uses
+    double peak = 0.0;               // [Pa], the curve's maximum
+    double residual = 0.0;           // [Pa], its mean over the residual window
+    std::size_t residual_points = 0;  // samples in that window
     double K = 0.0;                  // [m]
     std::size_t initial_points = 0;  // samples in the initial-slope window
     double r2 = 0.0;  // r² of (B2) with this tau_max and K against the whole curve
@@ -77,6 +95,7 @@ struct NormalPressureFit {
 
 struct ShearIdentification {
     ShearModulusMethod method = ShearModulusMethod::InitialSlope;
+    ShearStrength strength = ShearStrength::Peak;
     double c = 0.0;        // [Pa]
     double tan_phi = 0.0;
     double phi = 0.0;      // [rad]
@@ -107,7 +126,8 @@ struct ShearIdentification {
 // initial-slope window, or a non-positive initial slope; a fitted strength line
 // c + p·tan(phi) ≤ 0 or K(p) ≤ 0 at a tested pressure (the result could not reproduce its own
 // data); K0 ≤ 0 (the wheel model evaluates K(p) down to p = 0 at the contact edges, where
-// (B2) needs K > 0); options.initial_fraction outside (0, 1).
+// (B2) needs K > 0); options.initial_fraction outside (0, 1); options.residual_window outside
+// (0, 1].
 // Throws tyrelab::NumericalError, naming the curve, if the nonlinear fit does not converge.
 ShearIdentification identifyShear(const ShearBoxData& data,
                                   const ShearIdentificationOptions& options = {});

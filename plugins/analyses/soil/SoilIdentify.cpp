@@ -31,11 +31,14 @@ std::shared_ptr<Analysis> makeTest(const ConfigNode& node, const Registry& regis
                                      ConfigNode(root, node.source(), node.pointer() / key));
 }
 
-// Runs identify.NAME on `data` into ctx.outputDir / folder; returns its summary.
+// Runs identify.NAME on `data` with the user's `options` (its keys but data) into
+// ctx.outputDir / folder; returns its summary.
 json identify(RunContext& ctx, const ConfigNode& node, const std::string& name, const std::filesystem::path& data,
-              const std::string& folder)
+              const std::string& folder, json options = json::object())
 {
-    const json analysis = {{"type", "identify." + name}, {"data", std::filesystem::absolute(data).string()}};
+    json analysis = std::move(options);
+    analysis["type"] = "identify." + name;
+    analysis["data"] = std::filesystem::absolute(data).string();
     const EngineRun run(node, ctx.registry, analysis, {"identify"});
     const auto dir = run.run(ctx, folder);
     return json::parse(std::ifstream(dir / "summary.json"));
@@ -104,6 +107,10 @@ ParamSet SoilIdentify::params()
     p.add("compare_sinkage", ParamType::Object,
           "keys of a second soil.plate_sinkage (without type and soil), typically the other method (FE beside SPH): "
           "identified and reported beside the first; plate_radii default to those of plate_sinkage");
+    p.add("identify_shear", ParamType::Object,
+          "keys of identify.shear (without type and data), e.g. {\"strength\": \"residual\"} for curves that peak "
+          "and soften, as the SPH shear box's")
+        .withDefault(json::object());
     return p;
 }
 
@@ -119,6 +126,20 @@ SoilIdentify::SoilIdentify(const ConfigNode& node, const Registry& registry)
         for (const char* own : {"type", "soil"})
             if (node.has(key) && node[key].has(own))
                 throw node[key][own].fail(std::string("is set by soil.identify (give \"soil\" once, at the top)"));
+    // identify.shear runs on the shear box's table at the end: its keys are checked now, at the
+    // user's JSON path, before any test runs.
+    for (const char* own : {"type", "data"})
+        if (node["identify_shear"].has(own))
+            throw node["identify_shear"][own].fail(std::string("is set by soil.identify"));
+    shearOptions_ = node["identify_shear"].value();
+    {
+        json analysis = node.value();
+        analysis["identify_shear"]["type"] = "identify.shear";
+        analysis["identify_shear"]["data"] = "shear_box/shear_box.csv";
+        auto root = std::make_shared<json>();
+        (*root)[node.pointer()] = analysis;
+        registry.validate(ComponentKind::Analysis, ConfigNode(root, node.source(), node.pointer() / "identify_shear"));
+    }
     // identify.bekker fits k_c and k_phi over the radii: at least two per sinkage test.
     const auto requireRadii = [&](const char* key) {
         if (!node[key].has("plate_radii") || node[key]["plate_radii"].value().size() < 2)
@@ -141,7 +162,7 @@ void SoilIdentify::run(RunContext& ctx)
     const json bekker = identify(ctx, ConfigNode(std::make_shared<json>(json::object()), source_), "bekker",
                                  sinkDir / "plate_sinkage.csv", "identify_bekker");
     const json shear = identify(ctx, ConfigNode(std::make_shared<json>(json::object()), source_), "shear",
-                                shearDir / "shear_box.csv", "identify_shear");
+                                shearDir / "shear_box.csv", "identify_shear", shearOptions_);
     json compared;
     if (compare_) {
         const auto dir = runInto(*compare_, ctx, "compare_sinkage");
@@ -176,6 +197,7 @@ void SoilIdentify::run(RunContext& ctx)
     s["soil"] = soil;
     s["bekker_r2"] = bekker["r2"];
     s["bekker_fit_rms"] = relativeRms(ctx.outputDir / "identify_bekker" / "curves.csv", "pressure", "pressure_fit");
+    s["shear_strength"] = shear["strength"];
     s["shear_r2_strength"] = shear["r2_strength"];
     s["shear_fit_rms"] = relativeRms(ctx.outputDir / "identify_shear" / "curves.csv", "shear_stress", "shear_stress_fit");
     s["material_strength"] = material;
@@ -196,8 +218,9 @@ void SoilIdentify::run(RunContext& ctx)
                << "): n = " << compared["n"] << ", k_c = " << compared["k_c"] << ", k_phi = " << compared["k_phi"]
                << "; r² = " << compared["r2"] << "; RMS misfit " << compared["fit_rms"]
                << " (identify_bekker_compare/, both methods' curves in pressure_sinkage_methods.png).\n\n";
-    report
-           << "## Shear (shear box)\n\nc = " << shear["c"] << " Pa, phi = " << shear["phi_deg"] << " deg, K0 = "
+    report << "## Shear (shear box)\n\nStrength per curve: " << shear["strength"].get<std::string>()
+           << " (identify_shear/summary.json per_pressure: peak and residual of each curve).\n\nc = "
+           << shear["c"] << " Pa, phi = " << shear["phi_deg"] << " deg, K0 = "
            << shear["K0"] << " m, K_slope = " << shear["K_slope"] << " m/Pa; RMS relative misfit of (B2): "
            << s["shear_fit_rms"] << " (identify_shear/curves.csv, shear_curves.png).\n\n"
            << "## Against the law's own strength\n\n"

@@ -28,6 +28,7 @@ private:
     std::shared_ptr<Analysis> sinkage_, shear_, compare_;  // compare_: the optional second sinkage test
     SoilMaterial soil_;
     std::vector<double> pressures_;
+    json shearOptions_;  // the user's identify_shear keys
 };
 
 }  // namespace tyrelab::soiltest
