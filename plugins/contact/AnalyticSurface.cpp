@@ -111,7 +111,8 @@ AnalyticSurface::AnalyticSurface(const ConfigNode& node)
     }
 }
 
-SurfaceQuery AnalyticSurface::query(const Vector3d& x, const Vector3d& shift, double angle) const
+SurfaceQuery AnalyticSurface::query(const Vector3d& x, const Vector3d& shift, double angle,
+                                    SurfaceFeature feature) const
 {
     SurfaceQuery q;
     const Vector3d r = x - (point_ + shift);
@@ -124,9 +125,18 @@ SurfaceQuery AnalyticSurface::query(const Vector3d& x, const Vector3d& shift, do
     case Shape::Disc: {
         const double h = r.dot(axis_);
         const Vector3d inPlane = r - h * axis_;
-        q.inRange = inPlane.squaredNorm() <= radius_ * radius_ && h > -thickness_;
-        q.gap = h;
-        q.normal = axis_;
+        const double d = inPlane.norm();
+        q.beside = d > radius_;
+        if (feature == SurfaceFeature::Face) {
+            q.inRange = !q.beside && h > -thickness_;
+            q.gap = h;
+            q.normal = axis_;
+        } else {
+            q.inRange = h < 0.0 && h > -thickness_ && d > 0.0;
+            if (!q.inRange) break;
+            q.gap = d - radius_;
+            q.normal = inPlane / d;
+        }
         break;
     }
     case Shape::Cylinder: {

@@ -5,6 +5,16 @@
 // normal of a plane or disc) about which it may spin; its pose is the translation of the
 // reference point and the angle turned about the axis. A query gives the signed gap of a point
 // (> 0 outside the solid) and the outward normal there.
+//
+// The disc is a solid cylinder of its radius, `thickness` deep behind its face, with two
+// features a point can touch: the face (normal = the disc's axis) and the rim (radial normal).
+// Which one holds a point inside the solid depends on where it came from, not on where it is:
+// a point that entered through the face is pushed back out along the axis however far it is
+// from the rim, one that entered from the side is pushed out radially. The caller keeps that
+// history (RigidSurfaceContact: the point's side of the face and of the rim in the last step).
+// Catching a side-entering point by the face instead gave it a penetration of about the
+// sinkage at once, and the penalty force then threw the soil away (docs/soil-tests.md, the
+// FE plate drops on soil_and_foam).
 #include "tyrelab/ConfigNode.hpp"
 #include "tyrelab/Parameters.hpp"
 
@@ -14,8 +24,12 @@ namespace tyrelab::contact {
 
 using Eigen::Vector3d;
 
+// The feature of the disc that holds a point (Face for the other shapes).
+enum class SurfaceFeature { Face, Rim };
+
 struct SurfaceQuery {
     bool inRange = false;  // the point is where the surface can touch it (disc radius, cylinder length)
+    bool beside = false;   // disc: the point lies outside the rim (in-plane radius > the disc's)
     double gap = 0.0;      // signed distance along the normal [m], < 0: penetration
     Vector3d normal = Vector3d::Zero();  // outward unit normal of the rigid solid at the closest point
 };
@@ -30,8 +44,10 @@ public:
     Shape shape() const { return shape_; }
     const Vector3d& referencePoint() const { return point_; }  // at pose zero
     const Vector3d& axis() const { return axis_; }
-    // The point x against the surface translated by `shift` and turned by `angle` about its axis.
-    SurfaceQuery query(const Vector3d& x, const Vector3d& shift, double angle) const;
+    // The point x against the surface translated by `shift` and turned by `angle` about its axis,
+    // held by `feature` (the disc's; the other shapes have the face only).
+    SurfaceQuery query(const Vector3d& x, const Vector3d& shift, double angle,
+                       SurfaceFeature feature = SurfaceFeature::Face) const;
 
 private:
     Shape shape_ = Shape::Plane;

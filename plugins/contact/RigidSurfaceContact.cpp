@@ -36,7 +36,8 @@ enum PerNode : std::size_t {
     FrictionWork = 10,
     DampingWork = 11,
     ElasticEnergy = 12,
-    Stride = 13
+    Feature = 13,        // SurfaceFeature that holds the node when it penetrates (a disc's face or rim)
+    Stride = 14
 };
 
 const fe::LoadCurve* curveOf(const fe::ContactBinding& b, const ConfigNode& node, const char* key)
@@ -216,8 +217,15 @@ fe::ContactStepResult RigidSurfaceContact::step(const fe::ContactStep& st, fe::C
         const Vector3d dx = dt * Vector3d(st.velocity[3 * node], st.velocity[3 * node + 1], st.velocity[3 * node + 2]);
         // Displacement of the surface's material point at the node over the step.
         const Vector3d dxs = tau * (vT + w * axis.cross(x - 0.5 * dx - centreMid));
-        const SurfaceQuery q = surface_.query(x, shift, angle);
+        const auto feature = static_cast<SurfaceFeature>(s[Feature]);
+        const SurfaceQuery q = surface_.query(x, shift, angle, feature);
         const double p = -q.gap - offset * s[InitialPenetration];
+        // The feature for the next step, from where the node is now (AnalyticSurface.hpp): in
+        // front of the face, the face; behind its plane outside the rim, the rim; inside the
+        // solid, the one it came in by. Initial penetrations came in by the face.
+        const SurfaceQuery face = feature == SurfaceFeature::Face ? q : surface_.query(x, shift, angle);
+        if (-face.gap - offset * s[InitialPenetration] <= 0.0) s[Feature] = static_cast<double>(SurfaceFeature::Face);
+        else if (face.beside) s[Feature] = static_cast<double>(SurfaceFeature::Rim);
         PointForce f;
         Vector3d ft(s[Tangential], s[Tangential + 1], s[Tangential + 2]);
         if (q.inRange && p > 0.0) {
@@ -314,7 +322,8 @@ std::vector<fe::ContactConstraint> RigidSurfaceContact::constraints(const fe::Co
         if (status == 0.0) continue;
         const std::int32_t node = nodes_[i];
         const Vector3d x(position[3 * node], position[3 * node + 1], position[3 * node + 2]);
-        const SurfaceQuery q = surface_.query(x, shift, g[Rotation]);
+        const SurfaceQuery q = surface_.query(x, shift, g[Rotation],
+                                              static_cast<SurfaceFeature>(g[GlobalSize + Stride * i + Feature]));
         out.push_back({node, {q.normal[0], q.normal[1], q.normal[2]}, status == 1.0});
     }
     return out;

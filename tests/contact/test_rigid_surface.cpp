@@ -125,6 +125,44 @@ TEST_CASE("an elastic block bouncing on a frictionless plane: momentum reverses,
     for (double e : error) CHECK(std::abs(e) < 1e-10);
 }
 
+TEST_CASE("a block sliding into a disc's rim from the side bounces back radially - it is not thrown along the axis")
+{
+    // A plate (disc of 0.1 m radius facing -z, its face at z = 0, 0.05 m deep) and an elastic
+    // block beside it, wholly behind the face plane (z 10..30 mm), sliding towards the rim at
+    // 1 m/s without gravity. Its leading nodes cross the rim 10–30 mm behind the face: caught by
+    // the face they would be pushed along -z by that depth at once (the FE plate drops of
+    // docs/soil-tests.md); caught by the rim they are pushed back along +x, and the bounce is
+    // elastic: vx reverses, vz stays nil, the kinetic energy comes back.
+    const double v0 = 1.0;
+    json a = blockModel({0.02, 0.02, 0.02}, {1, 1, 1}, {0.11, -0.01, 0.01});
+    a["initial_velocity"] = {{{"nodes", "all"}, {"velocity", {-v0, 0.0, 0.0}}}};
+    a["contact"] = {{{"type", "rigid_surface"},
+                     {"name", "plate"},
+                     {"nodes", "all"},
+                     {"surface", {{"shape", "disc"}, {"centre", {0.0, 0.0, 0.0}}, {"normal", {0.0, 0.0, -1.0}},
+                                  {"radius", 0.1}, {"thickness", 0.05}}}}};
+    a["max_time_increment"] = 2e-5;
+    a["time"] = {{"end", 0.03}};
+    a["output"]["history_interval"] = 2e-5;
+    const auto r = runContact("disc_side", a);
+    REQUIRE_MESSAGE(r.code == 0, r.output);
+    const auto active = column(r, "plate.active"), vx = column(r, "xmin.vx[m/s]"), vx2 = column(r, "xmax.vx[m/s]");
+    const auto vz = column(r, "xmin.vz[m/s]"), vz2 = column(r, "xmax.vz[m/s]"), error = column(r, "energy_error");
+    double peakActive = 0.0, peakVz = 0.0;
+    for (std::size_t i = 0; i < active.size(); ++i) {
+        peakActive = std::max(peakActive, active[i]);
+        peakVz = std::max(peakVz, std::abs(0.5 * (vz[i] + vz2[i])));
+    }
+    const double vxEnd = 0.5 * (vx.back() + vx2.back());
+    MESSAGE("nodes in contact at most " << peakActive << ", rebound vx " << vxEnd << " m/s, largest |vz| " << peakVz);
+    CHECK(peakActive > 0.0);        // it did reach the rim ...
+    CHECK(active.back() == 0.0);    // ... and left it
+    CHECK(vxEnd > 0.9 * v0);        // bounced back along +x, all but the block's vibration
+    CHECK(vxEnd < 1.001 * v0);
+    CHECK(peakVz < 1e-3 * v0);      // never pushed along the disc's axis
+    for (double e : error) CHECK(std::abs(e) < 1e-6);
+}
+
 TEST_CASE("a block sliding on a plane stops after v0^2 / (2 mu g) - friction dissipation is never negative")
 {
     const double v0 = 1.0, mu = 0.5;

@@ -43,6 +43,29 @@ TEST_CASE("a plane and a disc: signed gap along the normal - the disc only withi
     CHECK(disc.query({0.05, 0.05, 0.01}, Vector3d::Zero(), 0.0).gap == doctest::Approx(-0.01));
     CHECK_FALSE(disc.query({0.08, 0.08, 0.01}, Vector3d::Zero(), 0.0).inRange);  // outside the radius
     CHECK_FALSE(disc.query({0.0, 0.0, 0.06}, Vector3d::Zero(), 0.0).inRange);    // behind the plate
+    CHECK(disc.query({0.08, 0.08, 0.01}, Vector3d::Zero(), 0.0).beside);
+    CHECK_FALSE(disc.query({0.05, 0.05, 0.01}, Vector3d::Zero(), 0.0).beside);
+}
+
+TEST_CASE("a disc's rim holds a point radially, only behind the face and within the depth")
+{
+    const AnalyticSurface disc(nodeOf({{"shape", "disc"}, {"centre", {0.0, 0.0, 0.0}}, {"normal", {0.0, 0.0, -1.0}},
+                                       {"radius", 0.1}, {"thickness", 0.05}}));
+    const auto rim = SurfaceFeature::Rim;
+    // 2 mm inside the rim, 20 mm behind the face: the rim's gap is -2 mm, radial (the face's -20 mm).
+    auto q = disc.query({0.098, 0.0, 0.02}, Vector3d::Zero(), 0.0, rim);
+    CHECK(q.inRange);
+    CHECK(q.gap == doctest::Approx(-0.002));
+    CHECK(q.normal.isApprox(Vector3d::UnitX()));
+    CHECK(disc.query({0.098, 0.0, 0.02}, Vector3d::Zero(), 0.0).gap == doctest::Approx(-0.02));
+    q = disc.query({0.0, 0.11, 0.02}, Vector3d(0.0, 0.0, 0.0), 0.0, rim);  // outside the rim: a positive gap
+    CHECK(q.inRange);
+    CHECK(q.gap == doctest::Approx(0.01));
+    CHECK(q.normal.isApprox(Vector3d::UnitY()));
+    CHECK_FALSE(disc.query({0.098, 0.0, -0.01}, Vector3d::Zero(), 0.0, rim).inRange);  // in front of the face
+    CHECK_FALSE(disc.query({0.098, 0.0, 0.06}, Vector3d::Zero(), 0.0, rim).inRange);   // beyond its depth
+    // The rim moves with the disc: shifted 0.05 in x, the point is 52 mm inside it.
+    CHECK(disc.query({0.098, 0.0, 0.02}, Vector3d(0.05, 0.0, 0.0), 0.0, rim).gap == doctest::Approx(0.048 - 0.1));
 }
 
 TEST_CASE("a drum with a semicircular cleat: the cleat turns with the drum - gaps and normals of the union")
