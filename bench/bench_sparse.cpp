@@ -2,11 +2,13 @@
 // linear elastic with consistent mass (tests/numerics/SparseTestSupport.hpp), clamped on the
 // face x = 0: pattern from the connectivity, assembly of K and M, symbolic analysis, numeric
 // factorisation of K − σM (time, entries of L, memory), one solve, and the 20 lowest modes
-// with the Sturm check. The target: 20 lowest modes of a 300 000-dof solid model in
-// under 60 s. Peak memory is the process's maximum resident set (getrusage).
+// with the Sturm check, then the Sturm check's indefinite factorisation on its own (the
+// supernodal LLT that stops, and the simplicial LDLT that counts). The target: 20
+// lowest modes of a 300 000-dof solid model in under 60 s. Peak memory is the process's
+// maximum resident set (getrusage).
 // Usage: bench_sparse [nx ny nz [modes]]; without arguments a ladder of sizes of a tyre-like
-// slab (long, wide, 3 elements thick) up to ~300 000 dofs and of a cube (with the simplicial
-// back end this takes ~15 minutes and 2.5 GB; docs/solvers.md has the figures).
+// slab (long, wide, 3 elements thick) up to ~300 000 dofs and of a cube (docs/solvers.md has
+// the figures).
 #include "SparseTestSupport.hpp"
 
 #include "tyrelab/numerics/sparse/GeneralizedEigen.hpp"
@@ -15,6 +17,7 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <vector>
@@ -92,6 +95,36 @@ void run(int nx, int ny, int nz, int modes)
                 modes, eigenSeconds, result.info.method.c_str(), result.info.passes, result.info.restarts,
                 result.info.operator_applications, result.info.factorisations, result.frequency_hz[0],
                 result.frequency_hz[result.frequency_hz.size() - 1], result.info.max_relative_residual, peakMiB());
+
+    // The same solve without the Sturm check (the option a user trades the missed-mode guard
+    // for): the inertia factorisation is what separates the two.
+    t = Clock::now();
+    const EigenModes unchecked = GeneralizedEigen({.modes = modes, .sturm_check = false}).solve(k, m);
+    std::printf("  %d lowest modes without the Sturm check: %.2f s (%d solves, %d factorisations),"
+                " largest frequency difference to the checked solve %.1e\n",
+                modes, since(t), unchecked.info.operator_applications, unchecked.info.factorisations,
+                (unchecked.frequency_hz - result.frequency_hz).cwiseAbs().maxCoeff() / result.frequency_hz.cwiseAbs().maxCoeff());
+
+    // The Sturm check of the solve, on its own: K − βM with β just above the highest mode is
+    // indefinite. The supernodal LLT stops at its first negative pivot; LDLT then counts them.
+    const double top = result.eigenvalues[result.eigenvalues.size() - 1];
+    const double beta = top + 1e-6 * std::abs(top - result.info.shift);
+    SymmetricFactor sturm({.require_positive_definite = false, .expect_indefinite = true});
+    sturm.analyse(k);
+    SymmetricFactor strict;
+    strict.analyse(k);
+    t = Clock::now();
+    try {
+        strict.factoriseShifted(k, beta, m);
+    } catch (const FactorisationError&) {
+    }
+    const double stoppedSeconds = since(t);
+    sturm.factoriseShifted(k, beta, m);
+    const auto& s = sturm.statistics();
+    std::printf("  Sturm check at 1.000001 x the highest mode: %d eigenvalues below; %s %.2f s (the supernodal LLT stops"
+                " after %.2f s); L %lld entries, %.0f MiB\n",
+                sturm.inertia().negative, s.method.c_str(), s.factorise_seconds, stoppedSeconds,
+                static_cast<long long>(s.factor_nonzeros), static_cast<double>(s.factor_bytes) / 1048576.0);
 }
 
 }  // namespace

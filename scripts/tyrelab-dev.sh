@@ -15,6 +15,10 @@ packages=(
   cmake make g++
   libboost-dev libboost-program-options-dev   # Boost.DLL (header-only) and program_options
   libeigen3-dev nlohmann-json3-dev doctest-dev
+  libsuitesparse-dev libsundials-dev          # CHOLMOD, UMFPACK; KINSOL (tyrelab_sparse)
+  libopenblas0-pthread                        # the BLAS of CHOLMOD's supernodal factorisation (2x the reference BLAS)
+  libspectra-dev                              # tests: an independent eigensolver beside our Lanczos
+  calculix-ccx                                # tests and benchmarks: the same decks in CalculiX
   gnuplot-nox                                 # PNG plots (pngcairo terminal)
   python3-jsonschema                          # tests: the emitted config schema checked independently
   python3-meshio                              # tests: VTK output read back independently

@@ -157,13 +157,13 @@ add_dependencies(test_contact tyrelab tyrelab_explicit tyrelab_meshing tyrelab_m
 # tyrelab_sparse, core/sparse): closed forms (bar spectra, spring chains) and dense references.
 tyrelab_add_test(test_sparse
   SOURCES numerics/test_sparse_assembly.cpp numerics/test_sparse_factor.cpp numerics/test_generalized_eigen.cpp
-          numerics/test_newton.cpp
-  LIBRARIES tyrelab_sparse)
+          numerics/test_newton.cpp numerics/test_spectra_crosscheck.cpp
+  LIBRARIES tyrelab_sparse SuiteSparse::cholmod)
 
 # Implicit analyses of explicit.dynamics models: eigen extraction (frequency steps) against
 # closed-form spectra, and static steps by Newton against closed forms and dynamic relaxation.
 tyrelab_add_test(test_implicit SOURCES implicit/test_modes.cpp implicit/test_static_newton.cpp)
-add_dependencies(test_implicit tyrelab tyrelab_explicit tyrelab_meshing tyrelab_materials tyrelab_solid_elements)
+add_dependencies(test_implicit tyrelab tyrelab_explicit tyrelab_meshing tyrelab_materials tyrelab_solid_elements tyrelab_contact)
 
 # Soil laws and the soil library (plugin soil_materials): soil_and_foam and drucker_prager at one
 # material point through the batch interface (loading curve, K_u unloading, cutoff, triaxial

@@ -1,5 +1,6 @@
-// Sparse LDLT and LU: solves against dense Eigen factorisations, definiteness and
-// singularity reported by column and model dof, shifts K − σM, inertia, pattern reuse.
+// Sparse Cholesky (CHOLMOD: supernodal LLT, simplicial LDLT for indefinite matrices) and LU:
+// solves against dense Eigen factorisations, definiteness and singularity reported by column
+// and model dof, shifts K − σM, inertia, pattern reuse.
 #include <doctest/doctest.h>
 
 #include "SparseTestSupport.hpp"
@@ -40,7 +41,7 @@ SparseSymmetric randomSpd(int n, int perColumn, std::uint64_t seed)
 
 }  // namespace
 
-TEST_CASE("LDLT solves a random sparse SPD system as dense Cholesky does, to 1e-12")
+TEST_CASE("Cholesky solves a random sparse SPD system as dense Cholesky does, to 1e-12")
 {
     const int n = 300;
     const SparseSymmetric a = randomSpd(n, 3, 7);
@@ -58,7 +59,7 @@ TEST_CASE("LDLT solves a random sparse SPD system as dense Cholesky does, to 1e-
     CHECK(s.size == n);
     CHECK(s.factor_nonzeros >= a.pattern().nonZeros());
     CHECK(s.factor_bytes > 0);
-    CHECK(s.method.find("LDLT") != std::string::npos);
+    CHECK(s.method.find("CHOLMOD supernodal LLT") != std::string::npos);
     // Several right-hand sides at once.
     Eigen::MatrixXd bb(n, 2);
     bb << b, 2.0 * b;
@@ -118,11 +119,26 @@ TEST_CASE("not positive definite: reported at the column and model dof where the
     CHECK(factor.inertia().negative == 1);
     CHECK(factor.inertia().positive == 5);
     CHECK(factor.solve(Eigen::VectorXd::Ones(6))[3] == doctest::Approx(-0.5));
+    CHECK(factor.statistics().method.find("simplicial LDLT") != std::string::npos);
+    // Definite values on the same pattern go back to the supernodal LLT.
+    a.values()[static_cast<std::size_t>(pattern->position(3, 3))] = 2.0;
+    factor.factorise(a);
+    CHECK(factor.inertia().negative == 0);
+    CHECK(factor.statistics().method.find("supernodal LLT") != std::string::npos);
+    CHECK(factor.solve(Eigen::VectorXd::Ones(6))[3] == doctest::Approx(0.5));
+    CHECK(factor.statistics().analyses == 1);
 
     // Indefinite through elimination, not on the diagonal: [[1, 2], [2, 1]].
+    // The supernodal LLT stops at the second pivot; the reported one is its Schur complement
+    // 1 − 2·2/1 = −3, whichever of the two is eliminated first.
     const std::vector<Eigen::Triplet<double>> t{{0, 0, 1.0}, {0, 1, 2.0}, {1, 1, 1.0}};
     SymmetricFactor strict;
-    CHECK_THROWS_AS(strict.factorise(SparseSymmetric::fromTriplets(2, t)), FactorisationError);
+    try {
+        strict.factorise(SparseSymmetric::fromTriplets(2, t));
+        FAIL("expected a FactorisationError");
+    } catch (const FactorisationError& e) {
+        CHECK(e.pivot() == doctest::Approx(-3.0).epsilon(1e-14));
+    }
 }
 
 TEST_CASE("the failing column is reported in the matrix's numbering, not in the fill-reducing ordering")

@@ -80,6 +80,7 @@ int countBelow(SymmetricFactor& factor, const SparseSymmetric& k, const SparseSy
     const FactorOptions kept = factor.options();
     FactorOptions indefinite = kept;
     indefinite.require_positive_definite = false;
+    indefinite.expect_indefinite = true;
     factor.setOptions(indefinite);
     for (int attempt = 0;; ++attempt) {
         try {
@@ -214,17 +215,18 @@ EigenModes GeneralizedEigen::solve(const SparseSymmetric& k, const SparseSymmetr
     // negative with a symmetrised load stiffness), or a real instability. The shift is lowered
     // 100-fold, up to three times (to 1e-2 of the λ scale), so that such modes are found and
     // reported with their negative λ rather than refused.
-    for (int lowered = 0; !o.shift && o.target == Target::Lowest && lowered < 3; ++lowered) {
+    bool factorised = false;
+    for (int lowered = 0; !o.shift && o.target == Target::Lowest && lowered < 3 && !factorised; ++lowered) {
         try {
             factor.factoriseShifted(k, sigma, m);
-            break;
+            factorised = true;
         } catch (const FactorisationError&) {
-            ++info.factorisations;
             sigma *= 100.0;
             info.shift = sigma;
         }
+        ++info.factorisations;
     }
-    factoriseAtShift();
+    if (!factorised) factoriseAtShift();  // a given shift, or the last lowered one (its error says why)
     info.factor = factor.statistics();
 
     detail::LanczosProblem problem;

@@ -1,14 +1,14 @@
 #include "tyrelab/numerics/sparse/SymmetricFactor.hpp"
 
+#include "SuiteSparseSupport.hpp"
+
 #include "tyrelab/Format.hpp"
 
-#include <Eigen/OrderingMethods>
-#include <Eigen/SparseCholesky>
-
+#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <string>
+#include <vector>
 
 namespace tyrelab::numerics {
 
@@ -22,28 +22,228 @@ FactorisationError::~FactorisationError() = default;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using Csc = Eigen::SparseMatrix<double, Eigen::ColMajor, std::int32_t>;
+using Long = SuiteSparse_long;
 
 double secondsSince(Clock::time_point start)
 {
     return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+std::string orderingName(int ordering)
+{
+    switch (ordering) {
+    case CHOLMOD_NATURAL: return "natural ordering";
+    case CHOLMOD_GIVEN: return "given ordering";
+    case CHOLMOD_AMD: return "AMD ordering";
+    case CHOLMOD_METIS: return "METIS nested-dissection ordering";
+    case CHOLMOD_NESDIS: return "CHOLMOD nested-dissection ordering";
+    case CHOLMOD_COLAMD: return "AMD/COLAMD ordering";
+    case CHOLMOD_POSTORDERED: return "natural ordering, postordered";
+    default: return "ordering " + std::to_string(ordering);
+    }
+}
+
+void requireStatus(cholmod_common* c, const char* step)
+{
+    // CHOLMOD_NOT_POSDEF is a warning (> 0): the pivots say what it means.
+    if (c->status < CHOLMOD_OK)
+        throw NumericalError(std::string("sparse Cholesky (CHOLMOD): ") + step + " failed with status " +
+                             std::to_string(c->status) + (c->status == CHOLMOD_OUT_OF_MEMORY ? " (out of memory)" : ""));
+}
+
+// d_k = L_kk² of a supernodal LLᵀ factor for the steps k < end, in elimination order.
+void lltPivots(const cholmod_factor& l, Long end, std::vector<double>& d)
+{
+    const auto* super = static_cast<const Long*>(l.super);
+    const auto* pi = static_cast<const Long*>(l.pi);
+    const auto* px = static_cast<const Long*>(l.px);
+    const auto* x = static_cast<const double*>(l.x);
+    for (std::size_t s = 0; s < l.nsuper; ++s) {
+        const Long first = super[s];
+        const Long rows = pi[s + 1] - pi[s];
+        for (Long k = first; k < std::min(super[s + 1], end); ++k) {
+            const double lkk = x[px[s] + (k - first) * (rows + 1)];
+            d[static_cast<std::size_t>(k)] = lkk * lkk;
+        }
+    }
+}
+
+// D of a simplicial LDLᵀ factor: the first entry of each column of L (its unit diagonal).
+void ldltPivots(const cholmod_factor& l, std::vector<double>& d)
+{
+    const auto* p = static_cast<const Long*>(l.p);
+    const auto* x = static_cast<const double*>(l.x);
+    for (std::size_t k = 0; k < l.n; ++k) d[k] = x[p[k]];
+}
+
+// The pivot at which a supernodal LLᵀ stopped (step `minor`, column j = Perm[minor]): the
+// Schur complement d = a_jj − ‖L₁₁⁻¹ a₁‖², with a₁ the entries of column j in the rows
+// eliminated before it and L₁₁ the part of the factor that CHOLMOD completed. Only on this
+// failure path: one pass over A and one forward solve (the columns past the failure are zero
+// and turn the solution's later entries into NaN, which are not read).
+double failedPivot(const SparseSymmetric& a, cholmod_factor* l, cholmod_common* c)
+{
+    const Long minor = static_cast<Long>(l->minor);
+    const auto* perm = static_cast<const Long*>(l->Perm);
+    const Long j = perm[minor];
+    std::vector<Long> step(static_cast<std::size_t>(a.size()));
+    for (Long k = 0; k < a.size(); ++k) step[static_cast<std::size_t>(perm[k])] = k;
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(a.size());
+    double ajj = 0.0;
+    const auto starts = a.pattern().columnStarts();
+    const auto rows = a.pattern().rowIndices();
+    for (Long col = 0; col < a.size(); ++col)
+        for (auto p = starts[static_cast<std::size_t>(col)]; p < starts[static_cast<std::size_t>(col) + 1]; ++p) {
+            const Long row = rows[static_cast<std::size_t>(p)];
+            const double v = a.values()[static_cast<std::size_t>(p)];
+            const Long other = row == j ? col : (col == j ? row : -1);  // the entry's partner of j, if any
+            if (other == j) ajj = v;
+            else if (other >= 0 && step[static_cast<std::size_t>(other)] < minor) b[step[static_cast<std::size_t>(other)]] = v;
+        }
+    if (minor == 0) return ajj;
+    cholmod_dense rhs = detail::denseView(b.data(), a.size(), 1);
+    cholmod_dense* y = cholmod_l_solve(CHOLMOD_L, l, &rhs, c);
+    requireStatus(c, "the pivot of a failed factorisation");
+    const Eigen::Map<const Eigen::VectorXd> solution(static_cast<const double*>(y->x), minor);
+    const double pivot = ajj - solution.squaredNorm();
+    cholmod_l_free_dense(&y, c);
+    return pivot;
+}
+
+bool isZeroPivot(double pivot, double diagonalEntry, const FactorOptions& o)
+{
+    return !(std::abs(pivot) > o.zero_pivot_tolerance * std::abs(diagonalEntry));
+}
+
+FactorisationError singularMatrix(const SparseSymmetric& a, int column, double pivot, double diagonalEntry)
+{
+    const int dof = a.pattern().dofMap().full(column);
+    return FactorisationError("sparse Cholesky (CHOLMOD): singular matrix at column " + std::to_string(column) +
+                                  " (model dof " + std::to_string(dof) + "): pivot " + formatNumber(pivot) +
+                                  " against diagonal entry " + formatNumber(diagonalEntry) +
+                                  " (a free rigid-body mode, a mechanism or an unsupported dof)",
+                              column, dof, pivot);
+}
+
+FactorisationError notPositiveDefinite(const SparseSymmetric& a, int column, double pivot, double diagonalEntry)
+{
+    const int dof = a.pattern().dofMap().full(column);
+    return FactorisationError("sparse Cholesky (CHOLMOD): not positive definite at column " + std::to_string(column) +
+                                  " (model dof " + std::to_string(dof) + "): pivot " + formatNumber(pivot) +
+                                  " (diagonal entry " + formatNumber(diagonalEntry) + ")",
+                              column, dof, pivot);
+}
+
+// The pivots of steps 0 .. count−1 in elimination order: the first zero one (always) or
+// negative one (unless allowed) is thrown, reported by its column in the matrix's own
+// numbering and as a model dof; otherwise their inertia.
+Inertia checkPivots(const SparseSymmetric& a, const Eigen::VectorXd& diagonal, const Long* perm, const std::vector<double>& d,
+                    Long count, bool allowNegative, const FactorOptions& o)
+{
+    Inertia inertia;
+    for (Long k = 0; k < count; ++k) {
+        const int column = static_cast<int>(perm[k]);
+        const double pivot = d[static_cast<std::size_t>(k)];
+        if (isZeroPivot(pivot, diagonal[column], o)) throw singularMatrix(a, column, pivot, diagonal[column]);
+        if (pivot < 0.0 && !allowNegative) throw notPositiveDefinite(a, column, pivot, diagonal[column]);
+        ++(pivot < 0.0 ? inertia.negative : inertia.positive);
+    }
+    return inertia;
+}
+
 }  // namespace
 
+// Two CHOLMOD factors on one fill-reducing ordering (docs/solvers.md, "Back ends"):
+//   * supernodal LLᵀ, the fast path (dense BLAS blocks), for every matrix that is positive
+//     definite; it stops at the first pivot <= 0;
+//   * simplicial LDLᵀ without pivoting, for the matrices that are allowed to be indefinite
+//     and are (Sturm counts, tangents past a limit point): its D gives the inertia.
+// A factorisation that may be indefinite tries LLᵀ first, unless it is expected to be
+// indefinite: LLᵀ is cheaper than LDLᵀ, but stopping late it can cost almost as much.
 struct SymmetricFactor::Impl {
-    Eigen::SimplicialLDLT<Csc, Eigen::Upper, Eigen::AMDOrdering<std::int32_t>> ldlt;
+    detail::CholmodCommon common;
     std::shared_ptr<const SparsityPattern> pattern;  // the analysed one (kept alive, compared by identity)
-    Csc work;                                        // A in Eigen's container, allocated once per pattern
+    std::unique_ptr<detail::LongIndexPattern> indices;
+    detail::CholmodFactor llt{nullptr, {common.get()}};
+    detail::CholmodFactor ldlt{nullptr, {common.get()}};
+    cholmod_factor* current = nullptr;               // the factor of the last successful factorisation
+    std::string ordering;
+    std::vector<double> pivots;                      // d_k in elimination order, per pattern
     std::unique_ptr<SparseSymmetric> shifted;        // K − σM, allocated once per pattern
     FactorStatistics stats;
     Inertia inertia;
-    bool factorised = false;
+
+    // Releases the numeric values of a factor that is not current (its symbolic part stays).
+    void release(cholmod_factor* f)
+    {
+        if (f->xtype != CHOLMOD_PATTERN)
+            cholmod_l_change_factor(CHOLMOD_PATTERN, f->is_ll, f->is_super, true, true, f, common.get());
+    }
+
+    // Supernodal LLᵀ. True if a is positive definite; false if it is not but may be (the LDLᵀ
+    // is then needed); throws for a zero pivot, and for a negative one when definiteness is
+    // required.
+    bool factoriseLlt(const SparseSymmetric& a, const Eigen::VectorXd& diagonal, const FactorOptions& o)
+    {
+        cholmod_common* c = common.get();
+        cholmod_sparse view = detail::upperTriangleView(*indices, a.values());
+        cholmod_l_factorize(&view, llt.get(), c);
+        requireStatus(c, "supernodal factorisation");
+        const auto n = static_cast<Long>(a.size());
+        const auto minor = static_cast<Long>(llt->minor);  // the step LLᵀ stopped at, n if it did not
+        const auto* perm = static_cast<const Long*>(llt->Perm);
+        lltPivots(*llt, minor, pivots);
+        if (minor == n) {
+            inertia = checkPivots(a, diagonal, perm, pivots, n, false, o);
+            release(ldlt.get());
+            record(llt.get(), "supernodal LLT");
+            return true;
+        }
+        const double pivot = failedPivot(a, llt.get(), c);
+        pivots[static_cast<std::size_t>(minor)] = pivot;
+        const int column = static_cast<int>(perm[minor]);
+        if (!o.require_positive_definite && !isZeroPivot(pivot, diagonal[column], o)) return false;
+        checkPivots(a, diagonal, perm, pivots, minor + 1, false, o);
+        // The Schur complement rounded to > 0 where the dense Cholesky found <= 0.
+        throw notPositiveDefinite(a, column, pivot, diagonal[column]);
+    }
+
+    // Simplicial LDLᵀ: every pivot, hence the inertia; throws for a zero pivot.
+    void factoriseLdlt(const SparseSymmetric& a, const Eigen::VectorXd& diagonal, const FactorOptions& o)
+    {
+        cholmod_common* c = common.get();
+        release(llt.get());
+        cholmod_sparse view = detail::upperTriangleView(*indices, a.values());
+        cholmod_l_factorize(&view, ldlt.get(), c);
+        requireStatus(c, "simplicial LDLT factorisation");
+        ldltPivots(*ldlt, pivots);
+        inertia = checkPivots(a, diagonal, static_cast<const Long*>(ldlt->Perm), pivots, a.size(), true, o);
+        record(ldlt.get(), "simplicial LDLT");
+    }
+
+    void finish(Clock::time_point start)
+    {
+        stats.factorise_seconds = secondsSince(start);
+        ++stats.factorisations;
+    }
+
+    void record(cholmod_factor* f, const char* kind)
+    {
+        current = f;
+        stats.method = std::string("CHOLMOD ") + kind + ", " + ordering;
+        const auto* counts = static_cast<const Long*>(f->ColCount);
+        stats.factor_nonzeros = 0;
+        for (std::size_t k = 0; k < f->n; ++k) stats.factor_nonzeros += counts[k];
+        const std::size_t n = f->n;
+        stats.factor_bytes = f->is_super ? f->xsize * sizeof(double) + f->ssize * sizeof(Long) + 3 * f->nsuper * sizeof(Long)
+                                         : f->nzmax * (sizeof(double) + sizeof(Long)) + 4 * n * sizeof(Long);
+        stats.factor_bytes += 2 * n * sizeof(Long);  // Perm, ColCount
+    }
 };
 
 SymmetricFactor::SymmetricFactor(FactorOptions options) : options_(options), impl_(std::make_unique<Impl>())
 {
-    impl_->stats.method = "Eigen simplicial LDLT, AMD ordering";
+    impl_->stats.method = "CHOLMOD (not analysed yet)";
 }
 
 SymmetricFactor::~SymmetricFactor() = default;
@@ -54,11 +254,27 @@ void SymmetricFactor::analyse(const SparseSymmetric& a)
 {
     const auto start = Clock::now();
     Impl& f = *impl_;
-    f.factorised = false;
-    f.work = Csc(a.csc());
-    f.work.makeCompressed();
-    f.ldlt.analyzePattern(f.work);
+    cholmod_common* c = f.common.get();
+    f.current = nullptr;
+    f.llt.reset();
+    f.ldlt.reset();
+    f.indices = std::make_unique<detail::LongIndexPattern>(a.pattern());
+    cholmod_sparse view = detail::upperTriangleView(*f.indices, a.values());
+    // CHOLMOD's own choice of ordering (nmethods = 0): AMD, and METIS as well when AMD's fill
+    // is high (3-D meshes); the one with less fill is kept.
+    c->nmethods = 0;
+    c->supernodal = CHOLMOD_SUPERNODAL;
+    f.llt.reset(cholmod_l_analyze(&view, c));
+    requireStatus(c, "symbolic analysis");
+    f.ordering = orderingName(c->method[c->selected].ordering);
+    // The LDLᵀ factor reuses that permutation: a second ordering run would only cost time.
+    c->nmethods = 1;
+    c->method[0].ordering = CHOLMOD_GIVEN;
+    c->supernodal = CHOLMOD_SIMPLICIAL;
+    f.ldlt.reset(cholmod_l_analyze_p(&view, static_cast<Long*>(f.llt->Perm), nullptr, 0, c));
+    requireStatus(c, "symbolic analysis (LDLT)");
     f.pattern = a.sharedPattern();
+    f.pivots.assign(static_cast<std::size_t>(a.size()), 0.0);
     f.shifted.reset();
     f.stats.size = a.size();
     f.stats.matrix_nonzeros = a.pattern().nonZeros();
@@ -71,48 +287,16 @@ void SymmetricFactor::factorise(const SparseSymmetric& a)
     Impl& f = *impl_;
     if (f.pattern != a.sharedPattern()) analyse(a);
     const auto start = Clock::now();
-    f.factorised = false;
-    std::memcpy(f.work.valuePtr(), a.values().data(), a.values().size() * sizeof(double));
-    f.ldlt.factorize(f.work);
-    f.stats.factorise_seconds = secondsSince(start);
-    ++f.stats.factorisations;
-    const auto lnz = static_cast<std::int64_t>(f.ldlt.matrixL().nestedExpression().nonZeros());
-    f.stats.factor_nonzeros = lnz + a.size();  // L below the diagonal and D
-    f.stats.factor_bytes = static_cast<std::size_t>(lnz) * (sizeof(double) + sizeof(std::int32_t)) +
-                           static_cast<std::size_t>(a.size()) * (sizeof(double) + 3 * sizeof(std::int32_t));
-
-    // Pivots in elimination order: the first zero (always) or negative one (when definiteness
-    // is required) is reported by its column in the matrix's own numbering and as a model dof.
+    f.current = nullptr;
     const Eigen::VectorXd diagonal = a.diagonal();
-    const auto& d = f.ldlt.vectorD();
-    const auto& toOriginal = f.ldlt.permutationPinv().indices();
-    f.inertia = {};
-    for (Eigen::Index p = 0; p < d.size(); ++p) {
-        const int column = toOriginal[p];
-        const double pivot = d[p];
-        const double scale = std::abs(diagonal[column]);
-        const bool zero = !(std::abs(pivot) > options_.zero_pivot_tolerance * scale);
-        const int dof = a.pattern().dofMap().full(column);
-        if (zero)
-            throw FactorisationError("sparse LDLT: singular matrix at column " + std::to_string(column) + " (model dof " +
-                                         std::to_string(dof) + "): pivot " + formatNumber(pivot) + " against diagonal entry " +
-                                         formatNumber(diagonal[column]) +
-                                         " (a free rigid-body mode, a mechanism or an unsupported dof)",
-                                     column, dof, pivot);
-        if (pivot < 0.0) {
-            if (options_.require_positive_definite)
-                throw FactorisationError("sparse LDLT: not positive definite at column " + std::to_string(column) +
-                                             " (model dof " + std::to_string(dof) + "): pivot " + formatNumber(pivot) +
-                                             " (diagonal entry " + formatNumber(diagonal[column]) + ")",
-                                         column, dof, pivot);
-            ++f.inertia.negative;
-        } else {
-            ++f.inertia.positive;
+    if (options_.require_positive_definite || !options_.expect_indefinite) {
+        if (f.factoriseLlt(a, diagonal, options_)) {
+            f.finish(start);
+            return;
         }
     }
-    if (f.ldlt.info() != Eigen::Success)
-        throw NumericalError("sparse LDLT: factorisation failed (numerical issue) without a zero pivot");
-    f.factorised = true;
+    f.factoriseLdlt(a, diagonal, options_);
+    f.finish(start);
 }
 
 void SymmetricFactor::factoriseShifted(const SparseSymmetric& k, double sigma, const SparseSymmetric& m)
@@ -133,26 +317,41 @@ void SymmetricFactor::factoriseShifted(const SparseSymmetric& k, double sigma, c
 
 bool SymmetricFactor::factorised() const
 {
-    return impl_->factorised;
+    return impl_->current != nullptr;
+}
+
+// X = A⁻¹ B for B of `columns` columns (column-major, n rows): CHOLMOD reads B in place, and
+// its X is copied out once.
+void SymmetricFactor::solveInto(const double* b, int columns, double* x) const
+{
+    Impl& f = *impl_;
+    cholmod_common* c = f.common.get();
+    cholmod_dense rhs = detail::denseView(const_cast<double*>(b), f.stats.size, columns);
+    cholmod_dense* solution = cholmod_l_solve(CHOLMOD_A, f.current, &rhs, c);
+    requireStatus(c, "solve");
+    std::copy_n(static_cast<const double*>(solution->x), static_cast<std::size_t>(f.stats.size) * columns, x);
+    cholmod_l_free_dense(&solution, c);
 }
 
 Eigen::VectorXd SymmetricFactor::solve(const Eigen::VectorXd& b) const
 {
-    if (!impl_->factorised) throw NumericalError("sparse LDLT: solve before a successful factorisation");
+    if (!impl_->current) throw NumericalError("sparse Cholesky (CHOLMOD): solve before a successful factorisation");
     if (b.size() != impl_->stats.size)
-        throw InputError::at("sparse LDLT solve", "right-hand side", std::to_string(impl_->stats.size) + " entries",
+        throw InputError::at("sparse Cholesky solve", "right-hand side", std::to_string(impl_->stats.size) + " entries",
                              std::to_string(b.size()));
-    Eigen::VectorXd x = impl_->ldlt.solve(b);
+    Eigen::VectorXd x(b.size());
+    solveInto(b.data(), 1, x.data());
     return x;
 }
 
 Eigen::MatrixXd SymmetricFactor::solveMany(const Eigen::MatrixXd& b) const
 {
-    if (!impl_->factorised) throw NumericalError("sparse LDLT: solve before a successful factorisation");
+    if (!impl_->current) throw NumericalError("sparse Cholesky (CHOLMOD): solve before a successful factorisation");
     if (b.rows() != impl_->stats.size)
-        throw InputError::at("sparse LDLT solve", "right-hand sides", std::to_string(impl_->stats.size) + " rows",
+        throw InputError::at("sparse Cholesky solve", "right-hand sides", std::to_string(impl_->stats.size) + " rows",
                              std::to_string(b.rows()));
-    Eigen::MatrixXd x = impl_->ldlt.solve(b);
+    Eigen::MatrixXd x(b.rows(), b.cols());
+    solveInto(b.data(), static_cast<int>(b.cols()), x.data());
     return x;
 }
 

@@ -1,10 +1,13 @@
 #include "tyrelab/numerics/sparse/UnsymmetricFactor.hpp"
 
-#include <Eigen/OrderingMethods>
-#include <Eigen/SparseLU>
+#include "SuiteSparseSupport.hpp"
 
+#include "tyrelab/Format.hpp"
+
+#include <umfpack.h>
+
+#include <array>
 #include <chrono>
-#include <cstring>
 #include <string>
 
 namespace tyrelab::numerics {
@@ -12,26 +15,68 @@ namespace tyrelab::numerics {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using Csc = Eigen::SparseMatrix<double, Eigen::ColMajor, std::int32_t>;
 
 double secondsSince(Clock::time_point start)
 {
     return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+std::string orderingName(double used)
+{
+    switch (static_cast<int>(used)) {
+    case UMFPACK_ORDERING_AMD: return "AMD ordering";
+    case UMFPACK_ORDERING_METIS: return "METIS nested-dissection ordering";
+    case UMFPACK_ORDERING_NONE: return "natural ordering";
+    default: return "ordering " + std::to_string(static_cast<int>(used));
+    }
+}
+
+struct SymbolicDeleter {
+    void operator()(void* symbolic) const { umfpack_dl_free_symbolic(&symbolic); }
+};
+struct NumericDeleter {
+    void operator()(void* numeric) const { umfpack_dl_free_numeric(&numeric); }
+};
+
 }  // namespace
 
+// UMFPACK's multifrontal LU (dense BLAS-3 fronts) rather than KLU: on FE tangents it factorises
+// 3–13× faster (docs/solvers.md, "Back ends"); KLU is made for the nearly block-triangular
+// matrices of circuit simulation.
 struct UnsymmetricFactor::Impl {
-    Eigen::SparseLU<Csc, Eigen::COLAMDOrdering<std::int32_t>> lu;
     std::shared_ptr<const SparsityPattern> pattern;
-    Csc work;
+    std::unique_ptr<detail::LongIndexPattern> indices;
+    std::unique_ptr<void, SymbolicDeleter> symbolic;
+    std::unique_ptr<void, NumericDeleter> numeric;
+    std::array<double, UMFPACK_CONTROL> control{};
+    std::array<double, UMFPACK_INFO> info{};
     FactorStatistics stats;
-    bool factorised = false;
+
+    Impl()
+    {
+        umfpack_dl_defaults(control.data());
+        // AMD, and METIS when AMD's fill is high (3-D meshes), as CHOLMOD chooses.
+        control[UMFPACK_ORDERING] = UMFPACK_ORDERING_CHOLMOD;
+        // No iterative refinement: it needs A at solve time, which a Newton loop has already
+        // overwritten, and the other factorisations do without it too.
+        control[UMFPACK_IRSTEP] = 0;
+    }
+
+    void require(int status, const char* step) const
+    {
+        if (status == UMFPACK_OK) return;
+        if (status == UMFPACK_WARNING_singular_matrix)
+            throw NumericalError(std::string("sparse LU (UMFPACK): singular matrix (a zero pivot; reciprocal condition estimate ") +
+                                 formatNumber(info[UMFPACK_RCOND]) +
+                                 "): a free rigid-body mode, a mechanism or an unsupported dof");
+        throw NumericalError(std::string("sparse LU (UMFPACK): ") + step + " failed with status " + std::to_string(status) +
+                             (status == UMFPACK_ERROR_out_of_memory ? " (out of memory)" : ""));
+    }
 };
 
 UnsymmetricFactor::UnsymmetricFactor() : impl_(std::make_unique<Impl>())
 {
-    impl_->stats.method = "Eigen supernodal SparseLU, COLAMD ordering";
+    impl_->stats.method = "UMFPACK (not analysed yet)";
 }
 
 UnsymmetricFactor::~UnsymmetricFactor() = default;
@@ -42,10 +87,14 @@ void UnsymmetricFactor::analyse(const SparseUnsymmetric& a)
 {
     const auto start = Clock::now();
     Impl& f = *impl_;
-    f.factorised = false;
-    f.work = Csc(a.csc());
-    f.work.makeCompressed();
-    f.lu.analyzePattern(f.work);
+    f.numeric.reset();
+    f.symbolic.reset();
+    f.indices = std::make_unique<detail::LongIndexPattern>(a.pattern());
+    void* symbolic = nullptr;
+    const int status = umfpack_dl_symbolic(a.size(), a.size(), f.indices->starts.data(), f.indices->rows.data(),
+                                           a.values().data(), &symbolic, f.control.data(), f.info.data());
+    f.symbolic.reset(symbolic);
+    f.require(status, "symbolic analysis");
     f.pattern = a.sharedPattern();
     f.stats.size = a.size();
     f.stats.matrix_nonzeros = a.pattern().nonZeros();
@@ -58,31 +107,37 @@ void UnsymmetricFactor::factorise(const SparseUnsymmetric& a)
     Impl& f = *impl_;
     if (f.pattern != a.sharedPattern()) analyse(a);
     const auto start = Clock::now();
-    f.factorised = false;
-    std::memcpy(f.work.valuePtr(), a.values().data(), a.values().size() * sizeof(double));
-    f.lu.factorize(f.work);
+    f.numeric.reset();
+    void* numeric = nullptr;
+    const int status = umfpack_dl_numeric(f.indices->starts.data(), f.indices->rows.data(), a.values().data(), f.symbolic.get(),
+                                          &numeric, f.control.data(), f.info.data());
+    f.numeric.reset(numeric);
     f.stats.factorise_seconds = secondsSince(start);
     ++f.stats.factorisations;
-    if (f.lu.info() != Eigen::Success)
-        throw NumericalError("sparse LU: " + f.lu.lastErrorMessage() +
-                             " (singular matrix; the column is counted in the solver's ordering)");
-    f.stats.factor_nonzeros = static_cast<std::int64_t>(f.lu.nnzL() + f.lu.nnzU());
-    f.stats.factor_bytes = static_cast<std::size_t>(f.stats.factor_nonzeros) * (sizeof(double) + sizeof(std::int32_t));
-    f.factorised = true;
+    if (status != UMFPACK_OK) f.numeric.reset();
+    f.require(status, "numeric factorisation");
+    f.stats.method = "UMFPACK multifrontal LU, " + orderingName(f.info[UMFPACK_ORDERING_USED]);
+    f.stats.factor_nonzeros = static_cast<std::int64_t>(f.info[UMFPACK_LNZ] + f.info[UMFPACK_UNZ]);
+    f.stats.factor_bytes = static_cast<std::size_t>(f.info[UMFPACK_NUMERIC_SIZE] * f.info[UMFPACK_SIZE_OF_UNIT]);
 }
 
 bool UnsymmetricFactor::factorised() const
 {
-    return impl_->factorised;
+    return impl_->numeric != nullptr;
 }
 
 Eigen::VectorXd UnsymmetricFactor::solve(const Eigen::VectorXd& b) const
 {
-    if (!impl_->factorised) throw NumericalError("sparse LU: solve before a successful factorisation");
-    if (b.size() != impl_->stats.size)
-        throw InputError::at("sparse LU solve", "right-hand side", std::to_string(impl_->stats.size) + " entries",
+    Impl& f = *impl_;
+    if (!f.numeric) throw NumericalError("sparse LU (UMFPACK): solve before a successful factorisation");
+    if (b.size() != f.stats.size)
+        throw InputError::at("sparse LU solve", "right-hand side", std::to_string(f.stats.size) + " entries",
                              std::to_string(b.size()));
-    Eigen::VectorXd x = impl_->lu.solve(b);
+    Eigen::VectorXd x(b.size());
+    // Without refinement UMFPACK does not read A (null arrays).
+    const int status = umfpack_dl_solve(UMFPACK_A, nullptr, nullptr, nullptr, x.data(), b.data(), f.numeric.get(),
+                                        f.control.data(), f.info.data());
+    f.require(status, "solve");
     return x;
 }
 

@@ -1,19 +1,22 @@
 #pragma once
-// Newton's method for the nonlinear equilibrium F(u) = 0 of an implicit static step, with a
-// sparse tangent factorised in place every iteration (full Newton: the quadratic convergence
-// of a consistent tangent is what an analysis checks and logs) and a backtracking line search
-// on ½‖D_F F‖² (Armijo condition, quadratic interpolation), as KINSOL's KIN_LINESEARCH.
+// Newton's method for the nonlinear equilibrium F(u) = 0 of an implicit static step, driven by
+// SUNDIALS KINSOL (docs/solvers.md, "Newton"): full Newton (KINSetMaxSetupCalls(1): a fresh
+// tangent every iteration, so the quadratic convergence of a consistent tangent is what an
+// analysis checks and logs) with KINSOL's line search KIN_LINESEARCH on ½‖D_F F‖² (Armijo
+// condition α = 1e-4 with quadratic, then cubic backtracking, and the β = 0.9 condition that
+// lengthens too short a step).
 //
 // The unknowns u are the reduced vector of a DofMap; the residual callback expands them
-// (with prescribed values) to evaluate the model. The tangent callback adds into a zeroed
-// matrix on the pattern given at construction, so assembly reuses the scatter maps and the
-// factorisation its symbolic analysis. Symmetric tangents use LDLᵀ (indefinite allowed: past
-// a limit point the negative pivots are reported, not fatal), unsymmetric ones (follower
-// loads) LU.
+// (with prescribed values) to evaluate the model. KINSOL's linear solver is our own: the
+// tangent callback adds into a zeroed matrix on the pattern given at construction, so
+// assembly reuses the scatter maps and the factorisation its symbolic analysis. Symmetric
+// tangents use SymmetricFactor's LDLᵀ (indefinite allowed: past a limit point the negative
+// pivots are reported, not fatal), unsymmetric ones (follower loads) UnsymmetricFactor's LU.
+// The header needs no SUNDIALS: it is linked privately by tyrelab_sparse.
 //
 // Failure (iteration limit, line search that cannot reduce the residual, stagnation, a
 // non-finite residual, a singular tangent) is a NumericalError whose message carries the
-// iteration history.
+// iteration history and KINSOL's return flag.
 #include "tyrelab/numerics/sparse/SparseSymmetric.hpp"
 #include "tyrelab/numerics/sparse/SparseUnsymmetric.hpp"
 
@@ -32,7 +35,7 @@ struct NewtonIteration {
     double residual_norm = 0.0;  // ‖D_F F(u)‖₂ at the end of the iteration
     double step_norm = 0.0;      // ‖D_u λ δu‖₂ of the accepted step
     double step_length = 0.0;    // λ accepted by the line search (1: the full Newton step)
-    int backtracks = 0;          // residual evaluations the line search rejected
+    int backtracks = 0;          // KINSOL's line-search trials after the first one, and non-finite trials
     int negative_pivots = 0;     // of a symmetric tangent: > 0 past a limit or bifurcation point
     // ‖F_k‖ / ‖F_{k−1}‖²: bounded (≈ ‖J⁻¹‖‖F''‖/2) under quadratic convergence, growing without
     // bound under linear convergence. NaN for iteration 0.
@@ -40,18 +43,20 @@ struct NewtonIteration {
 };
 
 struct NewtonOptions {
-    // Converged when ‖D_F F‖ <= max(absolute_tolerance, relative_tolerance · ‖D_F F(u₀)‖).
+    // Converged when ‖D_F F‖₂ <= tolerance = max(absolute_tolerance, relative_tolerance ·
+    // ‖D_F F(u₀)‖₂). (KINSOL tests the max norm; it is resumed until this holds.)
     double absolute_tolerance = 1e-10;
     double relative_tolerance = 1e-10;
     int max_iterations = 25;
-    // Stagnation: a step with ‖D_u δu‖ <= step_tolerance · (1 + ‖D_u u‖) that leaves the
-    // residual above tolerance (usually a tolerance below round-off) is a failure.
+    // Stagnation (KINSOL's scaled step tolerance): a step with max_i |δu_i| / (1/D_u,i + |u_i|)
+    // <= step_tolerance that leaves the residual above tolerance (usually a tolerance below
+    // round-off) is a failure; so is a line search that cannot find a step that long.
     double step_tolerance = 1e-14;
-    bool line_search = true;
+    bool line_search = true;  // KIN_LINESEARCH; false: KIN_NONE, the full Newton step
+    // Residual evaluations per iteration beyond the first before the line search is given up.
     int max_backtracks = 12;
-    double sufficient_decrease = 1e-4;  // Armijo α
-    // Diagonal scalings (empty: ones), to balance forces against moments and displacements
-    // against rotations in the norms.
+    // Positive diagonal scalings D_F, D_u (empty: ones; KINSOL's fscale and uscale), to
+    // balance forces against moments and displacements against rotations in the norms.
     Eigen::VectorXd residual_scale;
     Eigen::VectorXd unknown_scale;
     // Called after every iteration (and for the starting point), e.g. to log convergence.
@@ -70,8 +75,9 @@ std::string formatNewtonHistory(const std::vector<NewtonIteration>& history);
 
 class NewtonSolver {
 public:
-    // r = F(u), sized by the callee. Non-finite entries at a trial point make the line search
-    // shorten the step.
+    // r = F(u), sized by the callee. Non-finite entries at the first trial point of an
+    // iteration halve the step (KINSOL's recoverable failure, up to 4 times); at a later
+    // backtrack or after the fifth they are a failure.
     using Residual = std::function<void(const Eigen::VectorXd& u, Eigen::VectorXd& r)>;
     // Adds ∂F/∂u at u into k (zeroed before the call).
     using SymmetricTangent = std::function<void(const Eigen::VectorXd& u, SparseSymmetric& k)>;
@@ -91,7 +97,7 @@ public:
     // Solves from u0 (reduced unknowns). Throws NumericalError with the history on failure.
     NewtonResult solve(Eigen::VectorXd u0);
 
-    struct Linear;  // the tangent and its factorisation (implementation detail)
+    struct Linear;  // the tangent and its factorisation, KINSOL's linear solver (implementation detail)
 
 private:
     Residual residual_;

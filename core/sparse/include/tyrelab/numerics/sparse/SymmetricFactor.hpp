@@ -1,6 +1,7 @@
 #pragma once
-// Sparse LDLᵀ factorisation of a symmetric matrix: symbolic analysis (fill-reducing ordering,
-// elimination tree) once per pattern, numeric factorisation per set of values, solves.
+// Sparse Cholesky factorisation (LLᵀ, or LDLᵀ for an indefinite matrix) of a symmetric matrix:
+// symbolic analysis (fill-reducing ordering, elimination tree) once per pattern, numeric
+// factorisation per set of values, solves.
 //
 // One factorisation serves the three uses of the implicit and modal analyses:
 //   * Newton tangents K (positive definite once the rigid-body modes are constrained);
@@ -9,9 +10,14 @@
 //   * Sturm-sequence counts: by Sylvester's law of inertia the number of negative pivots of
 //     K − σM is the number of eigenvalues below σ, which proves that no mode was missed.
 //
-// Back end: Eigen's simplicial LDLᵀ with AMD ordering (no pivoting, as CHOLMOD's LDLᵀ). The
-// class is a pimpl so CHOLMOD's supernodal factorisation can replace it unchanged for callers
-// (docs/solvers.md); only statistics().method tells them apart.
+// Back end: CHOLMOD (SuiteSparse, int64 interface) with the ordering CHOLMOD chooses (METIS
+// nested dissection on 3-D meshes). Positive definite matrices take the supernodal LLᵀ; a
+// matrix allowed to be indefinite that is indefinite is factorised again as simplicial LDLᵀ
+// without pivoting, whose D gives the inertia (docs/solvers.md, "Back ends", has the costs).
+// statistics().method names the factor used. The back end stays behind a pimpl: callers and
+// the installed headers never see CHOLMOD.
+//
+// Solves on one object are not thread-safe (CHOLMOD's workspace is per object).
 #include "tyrelab/Errors.hpp"
 #include "tyrelab/numerics/sparse/FactorStatistics.hpp"
 #include "tyrelab/numerics/sparse/SparseSymmetric.hpp"
@@ -26,6 +32,10 @@ struct FactorOptions {
     // A pivot <= 0 is a FactorisationError ("not positive definite at column k"). Off for
     // shifts inside the spectrum and for inertia counts.
     bool require_positive_definite = true;
+    // Without require_positive_definite: go straight to the LDLᵀ, skipping the supernodal LLᵀ
+    // that would stop at the first negative pivot (Sturm counts above the lowest eigenvalue,
+    // which are indefinite by construction).
+    bool expect_indefinite = false;
     // A pivot with |d_k| <= zero_pivot_tolerance · |a_kk| counts as zero: the matrix is
     // singular to working precision (a rigid-body mode left free, a mechanism) and solving
     // with it would return round-off; always a FactorisationError. Round-off pivots of a
@@ -82,6 +92,7 @@ public:
 
 private:
     struct Impl;
+    void solveInto(const double* b, int columns, double* x) const;
     FactorOptions options_;
     std::unique_ptr<Impl> impl_;
 };

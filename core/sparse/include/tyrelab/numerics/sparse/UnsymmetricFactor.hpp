@@ -3,8 +3,9 @@
 // follower pressure), with the interface of SymmetricFactor: symbolic analysis once per
 // pattern, numeric factorisation per set of values, solves.
 //
-// Back end: Eigen's supernodal SparseLU with COLAMD ordering and partial pivoting; a pimpl so
-// that KLU or UMFPACK can replace it (docs/solvers.md).
+// Back end: UMFPACK (SuiteSparse, int64 interface), multifrontal LU with threshold partial
+// pivoting and the ordering CHOLMOD chooses (AMD, or METIS on 3-D meshes); behind a pimpl, so
+// callers and the installed headers never see it (docs/solvers.md, "Back ends").
 #include "tyrelab/Errors.hpp"
 #include "tyrelab/numerics/sparse/FactorStatistics.hpp"
 #include "tyrelab/numerics/sparse/SparseUnsymmetric.hpp"

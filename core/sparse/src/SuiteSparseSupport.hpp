@@ -1,0 +1,53 @@
+#pragma once
+// Internal: what the SuiteSparse back ends of SymmetricFactor (CHOLMOD) and UnsymmetricFactor
+// (UMFPACK) share (docs/solvers.md, "Back ends"): a pattern's compressed columns with the
+// 64-bit indices of their int64 interfaces (cholmod_l_*, umfpack_dl_*), and the lifetime of
+// CHOLMOD's common block and factors.
+#include "tyrelab/numerics/sparse/SparsityPattern.hpp"
+
+#include <cholmod.h>
+
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace tyrelab::numerics::detail {
+
+// Column starts and row indices of a pattern as SuiteSparse_long, copied once per pattern;
+// the values are never copied (the back ends read the matrix's own value array).
+struct LongIndexPattern {
+    explicit LongIndexPattern(const SparsityPattern& pattern);
+    int size;
+    std::vector<SuiteSparse_long> starts;
+    std::vector<SuiteSparse_long> rows;
+};
+
+// CHOLMOD's settings and workspace (cholmod_l_start ... cholmod_l_finish). Silent: failures
+// are read from the status and turned into tyrelab errors by the caller. One per factor
+// object, since the workspace makes calls on one common block not thread-safe.
+class CholmodCommon {
+public:
+    CholmodCommon();
+    ~CholmodCommon();
+    CholmodCommon(const CholmodCommon&) = delete;
+    CholmodCommon& operator=(const CholmodCommon&) = delete;
+    cholmod_common* get() { return &common_; }
+    cholmod_common* operator->() { return &common_; }
+
+private:
+    cholmod_common common_;
+};
+
+struct CholmodFactorDeleter {
+    cholmod_common* common;
+    void operator()(cholmod_factor* factor) const;
+};
+using CholmodFactor = std::unique_ptr<cholmod_factor, CholmodFactorDeleter>;
+
+// The symmetric matrix with these values on the pattern, stored by its upper triangle
+// (CHOLMOD's stype = 1), pointing at the values rather than copying them.
+cholmod_sparse upperTriangleView(LongIndexPattern& pattern, std::span<const double> values);
+// Columns of a dense column-major block (n × count) as CHOLMOD's dense type, without copying.
+cholmod_dense denseView(double* data, int rows, int columns);
+
+}  // namespace tyrelab::numerics::detail
