@@ -124,6 +124,25 @@ TEST_CASE("modes: a free block has six rigid-body modes at zero frequency, each 
     CHECK(table.texts("label")[6] == "flexible");
 }
 
+TEST_CASE("modes: sturm_check off saves the inertia factorisation and gives the same modes")
+{
+    // Two identical clamped bars side by side would need the check (test_generalized_eigen);
+    // a cantilever's spectrum is simple, so both solves must agree, one factorisation apart.
+    const json mesh = block(0.4, 0.04, 0.02, 20, 2, 1);
+    const json fixed = json::array({{{"nodes", "xmin"}, {"type", "fixed"}}});
+    const auto checked = runExplicit("sturm_on", frequencyAnalysis(mesh, part(elasticMaterial(5e6, 0.3, 1100.0)), fixed,
+                                                                   {{"modes", 6}}));
+    const auto unchecked = runExplicit("sturm_off", frequencyAnalysis(mesh, part(elasticMaterial(5e6, 0.3, 1100.0)), fixed,
+                                                                      {{"modes", 6}, {"sturm_check", false}}));
+    const auto f = frequencies(checked), g = frequencies(unchecked);
+    REQUIRE(f.size() == g.size());
+    for (std::size_t k = 0; k < f.size(); ++k) CHECK(g[k] == doctest::Approx(f[k]).epsilon(1e-9));
+    const json on = checked.summary()["extractions"][0]["eigen"], off = unchecked.summary()["extractions"][0]["eigen"];
+    CHECK(on["sturm_count"].get<int>() == 6);
+    CHECK(off["sturm_count"].get<int>() == -1);
+    CHECK(off["factorisations"].get<int>() == on["factorisations"].get<int>() - 1);
+}
+
 TEST_CASE("modes: a pinned beam under axial load follows the string-plus-beam law and softens to buckling")
 {
     // Simply supported: lateral motion held on both end faces (their rotation free), x held at

@@ -113,6 +113,10 @@ void addStepParams(ParamSet& p)
         .withDefault(true);
     modes.boolean("contact_constraints", "nodes in contact with rigid surfaces: normal motion held, sticking ones held")
         .withDefault(true);
+    modes.boolean("sturm_check",
+                  "count the eigenvalues below the highest mode by inertia and recover any missed ones (an extra "
+                  "LDLT factorisation, the larger part of the cost on large models: docs/solvers.md)")
+        .withDefault(true);
     modes.string("label_nodes", "node set whose motion labels the modes (default: all nodes of deformable parts)");
     modes.add("ring_axis", ParamType::Array, "axis of a ring-like body: labels by circumferential wave number");
     modes.add("ring_center", ParamType::Array, "point on the ring axis (default: centre of mass of the label nodes)")

@@ -254,6 +254,7 @@ ExtractionRequest extractionOf(const ExplicitModel& m, const ConfigNode& q, cons
     r.loadStiffness = q.string("load_stiffness") == "off" ? PressureStiffness::Off : PressureStiffness::Symmetric;
     r.fullyIntegrated = q.boolean("fully_integrated");
     r.contactConstraints = q.boolean("contact_constraints");
+    r.sturmCheck = q.boolean("sturm_check");
     if (q.has("label_nodes")) {
         r.labels.set = q.string("label_nodes");
         r.labels.nodes = namedSet(m.mesh.nodeSets, q["label_nodes"], "node set");

@@ -20,6 +20,7 @@ struct ExtractionRequest {
     PressureStiffness loadStiffness = PressureStiffness::Symmetric;
     bool fullyIntegrated = true;
     bool contactConstraints = true;
+    bool sturmCheck = true;  // count the eigenvalues by inertia, recover missed modes (docs/solvers.md)
     LabelOptions labels;
 };
 

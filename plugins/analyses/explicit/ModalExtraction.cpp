@@ -192,6 +192,7 @@ ExtractedModes extractModes(const ExplicitModel& m, const SolverState& s, const 
 
     numerics::EigenOptions options;
     options.modes = r.modes;
+    options.sturm_check = r.sturmCheck;
     if (r.shiftHz) {
         options.target = numerics::EigenOptions::Target::NearestShift;
         options.shift = std::pow(2.0 * std::numbers::pi * *r.shiftHz, 2);
