@@ -10,7 +10,8 @@
 // OMP_WAIT_POLICY=PASSIVE there (as tyrelab itself does), or spinning workers make 2 threads
 // slower than 1. "per CPU-s" divides by the process CPU time of the timed steps instead of the
 // wall time: the throughput per busy core, much less sensitive to the other users of the
-// machine. Target of the issue: >= 1.5e8 interactions/s on 2 cores.
+// machine. "compactions" counts the compactions of the lists to the kernel supports per step
+// (SupportList.hpp; at most two). Target of the issue: >= 1.5e8 interactions/s on 2 cores.
 // Usage: bench_sph [largest particle count, default 1000000] [thread counts, default 1 2]
 #include "SphModel.hpp"
 #include "SphSolver.hpp"
@@ -80,8 +81,8 @@ int main(int argc, char** argv)
     soil::registerSoilMaterials(soilRegistrar);
     const ParamSet params = SphModel::params();
     std::printf("load average %.2f\n", loadAverage());
-    std::printf("%-6s %10s %8s %7s %14s %16s %16s %10s\n", "law", "particles", "threads", "steps", "particle-st/s",
-                "interactions/s", "per CPU-s", "neighbours");
+    std::printf("%-6s %10s %8s %7s %14s %16s %16s %10s %12s\n", "law", "particles", "threads", "steps", "particle-st/s",
+                "interactions/s", "per CPU-s", "neighbours", "compactions");
     struct Case {
         const char* law;
         int n;
@@ -97,7 +98,7 @@ int main(int argc, char** argv)
         const int steps = n < 50 ? 40 : (n < 80 ? 10 : 3);
         for (int threads : threadCounts) {
             omp_set_num_threads(threads);
-            double best = 1e300, bestCpu = 0.0, bestInteractions = 0.0, bestParticleSteps = 0.0;
+            double best = 1e300, bestCpu = 0.0, bestInteractions = 0.0, bestParticleSteps = 0.0, bestCompactions = 0.0;
             for (int repeat = 0; repeat < (n < 80 ? 3 : 1); ++repeat) {
                 SphModel model = SphModel::build(node["analysis"], registry);
                 SphSolver solver(model);
@@ -112,11 +113,12 @@ int main(int argc, char** argv)
                     bestCpu = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
                     bestInteractions = solver.statistics().interactions - before.interactions;
                     bestParticleSteps = solver.statistics().particleSteps - before.particleSteps;
+                    bestCompactions = double(solver.statistics().compactions - before.compactions) / steps;
                 }
             }
-            std::printf("%-6s %10d %8d %7d %14.3e %16.3e %16.3e %10.1f\n", c.law, n * n * n, threads, steps,
+            std::printf("%-6s %10d %8d %7d %14.3e %16.3e %16.3e %10.1f %12.2f\n", c.law, n * n * n, threads, steps,
                         bestParticleSteps / best, bestInteractions / best, bestInteractions / bestCpu,
-                        bestInteractions / bestParticleSteps);
+                        bestInteractions / bestParticleSteps, bestCompactions);
             std::fflush(stdout);
         }
     }

@@ -1,10 +1,11 @@
 // Kernels, lattice and neighbour search of the SPH library on their own (docs/sph.md,
 // "Verification"): normalisation and first-moment consistency on a lattice, the integral of
-// W over its support by quadrature, the gradient against differences of W, the lists against
-// brute force, the lattice mass of a box and a sphere.
+// W over its support by quadrature, the gradient against differences of W, the lists and their
+// compaction to the kernel supports against brute force, the lattice mass of a box and a sphere.
 #include "Kernel.hpp"
 #include "NeighbourList.hpp"
 #include "Region.hpp"
+#include "SupportList.hpp"
 
 #include "tyrelab/Material.hpp"
 
@@ -133,6 +134,93 @@ TEST_CASE("sph neighbour lists hold exactly the pairs closer than the cutoff wit
         CHECK(full.size() < plain.size() + 8);
         CHECK(std::equal(plain.begin(), plain.end(), full.begin()));
         for (std::size_t k = plain.size(); k < full.size(); ++k) CHECK(full[k] == std::int32_t(x.size()));
+    }
+}
+
+namespace {
+
+// Points as the pair records hold them: one array per coordinate and H, with the padding entry
+// (far away) after the last point.
+struct Points {
+    std::vector<double> x, y, z, h;
+    explicit Points(const std::vector<Vec3>& p, const std::vector<double>& H)
+    {
+        for (std::size_t i = 0; i < p.size(); ++i) x.push_back(p[i][0]), y.push_back(p[i][1]), z.push_back(p[i][2]), h.push_back(H[i]);
+        x.push_back(1e30), y.push_back(1e30), z.push_back(1e30), h.push_back(1.0);
+    }
+    PairPoints at() const { return {x.data(), y.data(), z.data(), h.data()}; }
+    double distance(std::size_t i, std::size_t j) const { return std::hypot(x[i] - x[j], y[i] - y[j], z[i] - z[j]); }
+};
+
+// The entries of list i (of neighbour list `list`) closer than 2 H_ij + margin, in their order.
+std::vector<std::int32_t> within(const NeighbourList& list, const Points& p, std::size_t i, double margin)
+{
+    std::vector<std::int32_t> kept;
+    for (const std::int32_t j : list.of(i))
+        if (p.distance(i, std::size_t(j)) < (p.h[i] + p.h[std::size_t(j)]) + margin) kept.push_back(j);
+    return kept;
+}
+
+}  // namespace
+
+TEST_CASE("sph lists compacted to the kernel supports hold exactly the pairs within 2 H_ij + margin until the particles move")
+{
+    std::vector<Vec3> x;
+    std::vector<double> H;
+    unsigned seed = 4321;
+    auto uniform = [&] {
+        seed = seed * 1103515245u + 12345u;
+        return double((seed >> 8) & 0xffff) / 65535.0;
+    };
+    for (int i = 0; i < 700; ++i) {
+        x.emplace_back(uniform(), 0.5 * uniform(), 0.3 * uniform());
+        H.push_back(0.02 + 0.02 * uniform());
+    }
+    const std::size_t real = 500;
+    const double margin = 0.01, cutoff = 2 * 0.04 + 0.03;
+    for (const std::size_t lanes : {std::size_t(8), std::size_t(4)}) {  // the solver's padding and another
+        CAPTURE(lanes);
+        NeighbourList list;
+        list.build(x, real, cutoff, lanes);
+        SupportList support;
+        const Points p0(x, H);
+        CHECK(support.refresh(list, p0.at(), real, 2.0, margin));
+        std::size_t kept = 0, entries = 0;
+        for (std::size_t i = 0; i < real; ++i) {
+            const auto want = within(list, p0, i, margin);
+            const auto got = support.of(i);
+            REQUIRE(got.size() % lanes == 0);
+            CHECK(got.size() < want.size() + lanes);
+            CHECK(std::equal(want.begin(), want.end(), got.begin()));
+            for (std::size_t k = want.size(); k < got.size(); ++k) CHECK(got[k] == list.padding());
+            kept += want.size(), entries += list.of(i).size();
+        }
+        MESSAGE("lanes " << lanes << ": " << kept << " of " << entries << " list entries within 2 H_ij + margin");
+        CHECK(kept < entries);  // the compaction drops something here
+
+        // Moved by up to margin/4 and H grown by up to margin/4 (2 d + 2 dH <= margin): still
+        // complete, no compaction; every pair now within 2 H_ij is in the compacted lists.
+        std::vector<Vec3> moved = x;
+        std::vector<double> grown = H;
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            moved[i] += 0.25 * margin / std::sqrt(3.0) * Vec3(2 * uniform() - 1, 2 * uniform() - 1, 2 * uniform() - 1);
+            grown[i] += 0.25 * margin * uniform();
+        }
+        const Points p1(moved, grown);
+        CHECK_FALSE(support.refresh(list, p1.at(), real, 2.0, margin));
+        for (std::size_t i = 0; i < real; ++i) {
+            const auto got = support.of(i);
+            for (std::size_t j = i + 1; j < x.size(); ++j)
+                if (p1.distance(i, j) < p1.h[i] + p1.h[j]) CHECK(std::find(got.begin(), got.end(), std::int32_t(j)) != got.end());
+        }
+        // One particle moved by a margin: compacted anew, at the new positions.
+        moved[7] += Vec3(margin, 0, 0);
+        const Points p2(moved, grown);
+        CHECK(support.refresh(list, p2.at(), real, 2.0, margin));
+        for (std::size_t i = 0; i < real; ++i) {
+            const auto want = within(list, p2, i, margin);
+            CHECK(std::equal(want.begin(), want.end(), support.of(i).begin()));
+        }
     }
 }
 

@@ -1,7 +1,7 @@
 # SPH (docs/sph.md): the method as a library (also linked by the tests and the benchmark) and
 # the plugin "sph" with the analysis sph.dynamics around it.
 add_library(tyrelab_sph_lib STATIC
-  Kernel.cpp Region.cpp NeighbourList.cpp SymmetryPlanes.cpp RigidShape.cpp RigidMotion.cpp ContactSurface.cpp SphModel.cpp
+  Kernel.cpp Region.cpp NeighbourList.cpp SupportList.cpp SymmetryPlanes.cpp RigidShape.cpp RigidMotion.cpp ContactSurface.cpp SphModel.cpp
   SphSolver.cpp PairSchedule.cpp PairRecords.cpp PairPasses.cpp ParticleSeries.cpp SphAnalysis.cpp)
 set_target_properties(tyrelab_sph_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(tyrelab_sph_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

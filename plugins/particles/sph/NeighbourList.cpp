@@ -73,6 +73,8 @@ void NeighbourList::build(std::span<const Vec3> points, std::size_t real, double
 {
     if (points.size() >= std::size_t(INT32_MAX)) throw std::length_error("more than 2^31 SPH particles");
     cutoff_ = cutoff;
+    pad_ = pad;
+    padding_ = std::int32_t(points.size());
     const CellGrid grid(points, cutoff);
     std::vector<std::int64_t> keys(points.size());
 #pragma omp parallel for schedule(static)
@@ -108,7 +110,7 @@ void NeighbourList::build(std::span<const Vec3> points, std::size_t real, double
     for (std::size_t i = 0; i < real; ++i) {
         std::int64_t at = offsets_[i];
         visit(i, [&](std::int32_t n) { items_[std::size_t(at++)] = n; });
-        std::fill(items_.begin() + at, items_.begin() + offsets_[i + 1], std::int32_t(points.size()));
+        std::fill(items_.begin() + at, items_.begin() + offsets_[i + 1], padding_);
     }
 }
 

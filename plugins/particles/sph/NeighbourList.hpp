@@ -55,11 +55,16 @@ public:
     {
         return {items_.data() + offsets_[i], items_.data() + offsets_[i + 1]};
     }
+    std::int64_t offset(std::size_t i) const { return offsets_[i]; }  // where of(i) starts in all entries
     double cutoff() const { return cutoff_; }
     std::size_t pairs() const { return items_.size(); }
+    std::size_t lanes() const { return pad_; }          // every list's length is a multiple of it
+    std::int32_t padding() const { return padding_; }  // the padding entry, points.size()
 
 private:
     double cutoff_ = 0.0;
+    std::size_t pad_ = 1;
+    std::int32_t padding_ = 0;
     std::vector<std::int64_t> offsets_;
     std::vector<std::int32_t> items_;
     std::vector<std::int64_t> cellStart_;

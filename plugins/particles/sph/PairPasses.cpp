@@ -20,8 +20,11 @@ namespace tyrelab::sph {
 
 namespace {
 
-// The lists are padded to whole vectors (NeighbourList::build with listLanes); saying so in
-// the trip count lets the compiler drop the scalar remainder loop.
+// The lists are padded to whole vectors (NeighbourList::build with listLanes, and so are their
+// compacted subsets); saying so in the trip count lets the compiler drop the scalar remainder.
+// The loops also say `simdlen(listLanes)`: left to itself GCC takes 16 lanes for AVX-512 (a
+// vector of 32-bit indices), and the last 8 entries of every list of 8, 24, 40, ... entries
+// ran in its scalar remainder loop (a fifth of the velocity-gradient pass in the profile).
 inline int wholeVectors(std::size_t entries)
 {
     return int(entries / listLanes * listLanes);
@@ -49,7 +52,7 @@ inline PairGeometry geometry(double rx, double ry, double rz, double hi, double 
 // Swift (2001), f_ij = W(r)/W(dp), dp = h_ij/CSLH, a template argument (pow does not vectorise;
 // the plain loop carries none of it). Components of the sums: a (3), heat, neighbour count.
 template <class K, bool WithR>
-TYRELAB_SPH_CLONES void forceSlot(ParticleSet& p, const ForceRecords& q, const NeighbourList& list,
+TYRELAB_SPH_CLONES void forceSlot(ParticleSet& p, const ForceRecords& q, const SupportList& list,
                                   const PairSchedule::Slot& slot, SlotSums& sums, int s, const SphSettings& set)
 {
     const double alpha = set.viscosityAlpha, beta = set.viscosityBeta, support2 = K::support * K::support;
@@ -71,7 +74,7 @@ TYRELAB_SPH_CLONES void forceSlot(ParticleSet& p, const ForceRecords& q, const N
         const double xi = X[i], yi = Y[i], zi = Z[i], ui = U[i], vi = V[i], wi = W[i], hi = H[i], ci = C[i], rhoi = RHO[i];
         const double s0 = S0[i], s1 = S1[i], s2 = S2[i], s3 = S3[i], s4 = S4[i], s5 = S5[i];
         double ax = 0.0, ay = 0.0, az = 0.0, heat = 0.0, count = 0.0;
-#pragma omp simd reduction(+ : ax, ay, az, heat, count)
+#pragma omp simd simdlen(listLanes) reduction(+ : ax, ay, az, heat, count)
         for (int k = 0; k < n; ++k) {
             const std::int32_t j = nb[k];
             const double rx = xi - X[j], ry = yi - Y[j], rz = zi - Z[j];
@@ -114,19 +117,23 @@ TYRELAB_SPH_CLONES void forceSlot(ParticleSet& p, const ForceRecords& q, const N
 // A_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij (Randles & Libersky 1996), whose pair term is
 // likewise shared; with density diffusion the delta-SPH sum (Molteni & Colagrossi 2009)
 // sum_j V_j 2 (rho_i - rho_j) (x_i - x_j) . grad_i W_ij / r^2, antisymmetric in the pair.
-// Components: G (9, row-major), then A (9) if Correct, then the diffusion sum if Diffuse.
+// Components: G (9, row-major), then A (9) if Correct, then the diffusion sum if Diffuse. The
+// scratch rows keep the factors of the outer products (v_j - v_i, grad_i W_ij, x_i - x_j), not
+// their nine terms: fewer stores and loads per entry, the products are formed in the
+// neighbours' loop.
 template <class K, bool Correct, bool Diffuse>
-TYRELAB_SPH_CLONES void rateSlot(const ParticleSet& p, const RateRecords& q, const NeighbourList& list,
+TYRELAB_SPH_CLONES void rateSlot(const ParticleSet& p, const RateRecords& q, const SupportList& list,
                                  const PairSchedule::Slot& slot, SlotSums& sums, int s)
 {
     constexpr int nc = 9 + (Correct ? 9 : 0) + (Diffuse ? 1 : 0), diffusion = nc - 1;
+    constexpr int factors = 6 + (Correct ? 3 : 0) + (Diffuse ? 1 : 0);  // scratch rows: dv, grad W, r, diffusion
     const std::size_t real = p.real, lo = slot.lo, sink = sums.sink(s);
     const double *__restrict X = q.x.data(), *__restrict Y = q.y.data(), *__restrict Z = q.z.data();
     const double *__restrict U = q.u.data(), *__restrict V = q.v.data(), *__restrict W = q.w.data();
     const double *__restrict H = q.h.data(), *__restrict VOL = q.volume.data(), *__restrict RHO = q.rho.data();
     double* __restrict win = sums.window(s);
-    double* t[nc];
-    for (int c = 0; c < nc; ++c) t[c] = sums.scratch(s, c);
+    double* t[factors];
+    for (int c = 0; c < factors; ++c) t[c] = sums.scratch(s, c);
     for (std::size_t i = slot.begin; i < slot.end; ++i) {
         const auto l = list.of(i);
         const std::int32_t* __restrict nb = l.data();
@@ -134,7 +141,7 @@ TYRELAB_SPH_CLONES void rateSlot(const ParticleSet& p, const RateRecords& q, con
         const double xi = X[i], yi = Y[i], zi = Z[i], ui = U[i], vi = V[i], wi = W[i], hi = H[i], rhoi = RHO[i];
         double g0 = 0, g1 = 0, g2 = 0, g3 = 0, g4 = 0, g5 = 0, g6 = 0, g7 = 0, g8 = 0;
         double a0 = 0, a1 = 0, a2 = 0, a3 = 0, a4 = 0, a5 = 0, a6 = 0, a7 = 0, a8 = 0, lap = 0;
-#pragma omp simd reduction(+ : g0, g1, g2, g3, g4, g5, g6, g7, g8, a0, a1, a2, a3, a4, a5, a6, a7, a8, lap)
+#pragma omp simd simdlen(listLanes) reduction(+ : g0, g1, g2, g3, g4, g5, g6, g7, g8, a0, a1, a2, a3, a4, a5, a6, a7, a8, lap)
         for (int k = 0; k < n; ++k) {
             const std::int32_t j = nb[k];
             const double rx = xi - X[j], ry = yi - Y[j], rz = zi - Z[j];
@@ -145,17 +152,17 @@ TYRELAB_SPH_CLONES void rateSlot(const ParticleSet& p, const RateRecords& q, con
             const double P[9] = {du * gx, du * gy, du * gz, dv * gx, dv * gy, dv * gz, dw * gx, dw * gy, dw * gz};
             g0 += vj * P[0], g1 += vj * P[1], g2 += vj * P[2], g3 += vj * P[3], g4 += vj * P[4];
             g5 += vj * P[5], g6 += vj * P[6], g7 += vj * P[7], g8 += vj * P[8];
-            for (int c = 0; c < 9; ++c) t[c][k] = P[c];
+            t[0][k] = du, t[1][k] = dv, t[2][k] = dw, t[3][k] = gx, t[4][k] = gy, t[5][k] = gz;
             if constexpr (Correct) {
                 const double Q[9] = {-rx * gx, -rx * gy, -rx * gz, -ry * gx, -ry * gy, -ry * gz, -rz * gx, -rz * gy, -rz * gz};
                 a0 += vj * Q[0], a1 += vj * Q[1], a2 += vj * Q[2], a3 += vj * Q[3], a4 += vj * Q[4];
                 a5 += vj * Q[5], a6 += vj * Q[6], a7 += vj * Q[7], a8 += vj * Q[8];
-                for (int c = 0; c < 9; ++c) t[9 + c][k] = Q[c];
+                t[6][k] = rx, t[7][k] = ry, t[8][k] = rz;
             }
             if constexpr (Diffuse) {
                 const double d = 2.0 * (rhoi - RHO[j]) * F;  // r . grad W / r^2 = F
                 lap += vj * d;
-                t[diffusion][k] = d;
+                t[factors - 1][k] = d;
             }
         }
         const double own[19] = {g0, g1, g2, g3, g4, g5, g6, g7, g8, a0, a1, a2, a3, a4, a5, a6, a7, a8, lap};
@@ -168,7 +175,15 @@ TYRELAB_SPH_CLONES void rateSlot(const ParticleSet& p, const RateRecords& q, con
         for (int k = 0; k < n; ++k) {  // as in forceSlot
             const std::size_t j = std::size_t(nb[k]);
             double* to = win + (j < real ? j - lo : sink) * nc;
-            for (int c = 0; c < nc; ++c) to[c] += (Diffuse && c == diffusion ? -volumeI : volumeI) * t[c][k];
+            const double dv[3] = {volumeI * t[0][k], volumeI * t[1][k], volumeI * t[2][k]}, gw[3] = {t[3][k], t[4][k], t[5][k]};
+            for (int a = 0; a < 3; ++a)
+                for (int b = 0; b < 3; ++b) to[3 * a + b] += dv[a] * gw[b];
+            if constexpr (Correct) {
+                const double r[3] = {-volumeI * t[6][k], -volumeI * t[7][k], -volumeI * t[8][k]};
+                for (int a = 0; a < 3; ++a)
+                    for (int b = 0; b < 3; ++b) to[9 + 3 * a + b] += r[a] * gw[b];
+            }
+            if constexpr (Diffuse) to[diffusion] -= volumeI * t[factors - 1][k];
         }
     }
 }
@@ -190,7 +205,7 @@ void runSlots(const PairSchedule& schedule, std::size_t real, SlotFn&& slot, Fin
 
 }  // namespace
 
-double forcePass(ParticleSet& p, const ForceRecords& q, const NeighbourList& list, const PairSchedule& schedule,
+double forcePass(ParticleSet& p, const ForceRecords& q, const SupportList& list, const PairSchedule& schedule,
                  SlotSums& sums, const SphSettings& set)
 {
     sums.reset(schedule, 5);
@@ -216,7 +231,7 @@ double forcePass(ParticleSet& p, const ForceRecords& q, const NeighbourList& lis
     return interactions;
 }
 
-void ratePass(ParticleSet& p, const RateRecords& q, const NeighbourList& list, const PairSchedule& schedule,
+void ratePass(ParticleSet& p, const RateRecords& q, const SupportList& list, const PairSchedule& schedule,
               SlotSums& sums, const SphSettings& set)
 {
     const bool correct = set.gradientCorrection, diffuse = set.densityDiffusion > 0.0;

@@ -124,6 +124,7 @@ void SphAnalysis::run(RunContext& ctx)
                           {"threads", omp_get_max_threads()},
                           {"mean_neighbours", meanNeighbours},
                           {"neighbour_rebuilds", st.rebuilds},
+                          {"list_compactions", st.compactions},
                           {"particle_steps_per_second", loopSeconds > 0.0 ? st.particleSteps / loopSeconds : 0.0},
                           {"interactions_per_second", loopSeconds > 0.0 ? st.interactions / loopSeconds : 0.0}};
     if (s.finalParticlesCsv) {

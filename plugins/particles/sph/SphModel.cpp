@@ -150,6 +150,10 @@ ParamSet SphModel::params()
                           "moved half of it")
         .positive()
         .withDefault(0.3);
+    search.number("support_margin", "margin of the lists compacted to the kernel supports, in units of the smallest "
+                                    "spacing; they are compacted anew when particles moved half of it")
+        .min(0.0)
+        .withDefault(0.03);
 
     ParamSet time;
     time.number("end", "end time").inUnit("s").positive().required();
@@ -307,6 +311,7 @@ SphModel SphModel::build(const ConfigNode& a, const Registry& registry)
         p.stress[i].setZero();
     }
     s.skin = a["neighbour_search"].number("skin") * smallestSpacing;
+    s.supportMargin = a["neighbour_search"].number("support_margin") * smallestSpacing;
 
     const ConfigNode planes = a["symmetry_planes"];
     for (std::size_t k = 0; k < planes.value().size(); ++k)

@@ -34,6 +34,7 @@ struct SphSettings {
     double dampingAlpha = 0.0;                                      // mass-weighted damping [1/s]
     double dampingUntil = std::numeric_limits<double>::infinity();  // [s]
     double skin = 0.0;                                              // neighbour-list skin [m]
+    double supportMargin = 0.0;  // of the lists compacted to the kernel supports [m] (SupportList.hpp)
     double cfl = 0.3;
     double endTime = 0.0;
     long long maxSteps = 0;

@@ -109,6 +109,7 @@ void SphSolver::rebuild()
     }
     makeGhosts(p, m_.symmetry, cutoff);
     list_.build(p.x, p.real, cutoff, listLanes);
+    support_.invalidate();
     builtAt_.assign(p.x.begin(), p.x.begin() + std::ptrdiff_t(p.real));
     schedule_.plan(list_, p.real, omp_get_max_threads());
     ++stats_.rebuilds;
@@ -133,14 +134,24 @@ void SphSolver::forces()
     ParticleSet& p = m_.particles;
     if (schedule_.slots() != omp_get_max_threads()) schedule_.plan(list_, p.real, omp_get_max_threads());
     forceRecords_.pack(p);
-    stats_.interactions += forcePass(p, forceRecords_, list_, schedule_, forceSums_, m_.settings);
+    const ForceRecords& q = forceRecords_;
+    compactLists({q.x.data(), q.y.data(), q.z.data(), q.h.data()});
+    stats_.interactions += forcePass(p, q, support_, schedule_, forceSums_, m_.settings);
 }
 
 void SphSolver::rates()
 {
     ParticleSet& p = m_.particles;
     rateRecords_.pack(p, dt_);
-    ratePass(p, rateRecords_, list_, schedule_, rateSums_, m_.settings);
+    const RateRecords& q = rateRecords_;
+    compactLists({q.x.data(), q.y.data(), q.z.data(), q.h.data()});
+    ratePass(p, q, support_, schedule_, rateSums_, m_.settings);
+}
+
+void SphSolver::compactLists(PairPoints at)
+{
+    const double support = withKernel(m_.settings.kernel, [](auto kernel) { return decltype(kernel)::support; });
+    if (support_.refresh(list_, at, m_.particles.real, support, m_.settings.supportMargin)) ++stats_.compactions;
 }
 
 // Continuity, deformation gradient, smoothing length and the material, chunk by chunk: one

@@ -15,6 +15,7 @@
 #include "PairRecords.hpp"
 #include "PairSchedule.hpp"
 #include "SphModel.hpp"
+#include "SupportList.hpp"
 
 namespace tyrelab::sph {
 
@@ -24,6 +25,7 @@ struct SphEnergies {
 
 struct SphStatistics {
     long long rebuilds = 0;
+    long long compactions = 0;  // of the lists to the kernel supports (SupportList.hpp), at most two per step
     double interactions = 0.0;  // pairs within the kernel support summed over the force passes
     double particleSteps = 0.0;
 };
@@ -45,11 +47,13 @@ private:
     bool listStillValid() const;
     void forces();
     void rates();
+    void compactLists(PairPoints at);
     void updateMaterials();
     void nextTimeStep();
 
     SphModel& m_;
     NeighbourList list_;
+    SupportList support_;
     std::vector<Vec3> builtAt_;  // positions at the last rebuild
     double time_ = 0.0, dt_ = 0.0, dtPrevious_ = 0.0;
     long long steps_ = 0;
