@@ -39,10 +39,12 @@ Analyses of the shipped plugins (see `tyrelab plugins` for all):
   terramechanics.wheel   Wong-Reece wheel/tyre on soil: stresses, forces, moments
                          (stationary, driven, towed, steered; sinkage or load given)
   identify.bekker        n, k_c, k_phi from plate sinkage data (CSV)
-  identify.shear         c, phi, K0, K_slope from shear-box data (CSV)
+  identify.shear         c, phi, K0, K_slope from shear-box data (CSV; peak or residual
+                         strength)
   explicit.dynamics      FE in steps: explicit dynamics (central differences), static by
-                         Newton or dynamic relaxation, frequency steps and modes extracted
-                         during a run (pre-stressed, contact held); solids, shells with
+                         Newton (KINSOL, CHOLMOD/UMFPACK) or dynamic relaxation, frequency
+                         steps and modes extracted during a run (pre-stressed, contact held,
+                         shift-invert Lanczos on CHOLMOD with a Sturm check); solids, shells with
                          layered composite sections (6 dofs per node), rigid bodies, contact
                          with footprints, energy balance, VTK fields, restart
   deck.abaqus            a CalculiX/Abaqus deck (C3D8/C3D8R, S4/S4R, *SHELL SECTION,

@@ -41,6 +41,15 @@ inline nlohmann::json blockModel(const std::vector<double>& size, const std::vec
             {"output", {{"history_interval", 1e-3}}}};
 }
 
+// A fixed time step `dt` to `end`, with a history row every step: the energy balance of a
+// short impact at round-off, and every step of it in the history.
+inline void fixedStepRun(nlohmann::json& analysis, double dt, double end)
+{
+    analysis["max_time_increment"] = dt;
+    analysis["time"] = {{"end", end}};
+    analysis["output"]["history_interval"] = dt;
+}
+
 inline nlohmann::json gravity(double g = 9.81)
 {
     return {{"type", "gravity"}, {"acceleration", {0.0, 0.0, -g}}};

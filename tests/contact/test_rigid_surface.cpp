@@ -96,9 +96,7 @@ TEST_CASE("an elastic block bouncing on a frictionless plane: momentum reverses,
     json a = blockModel({0.1, 0.1, 0.1}, {1, 1, 1}, {0.0, 0.0, h});
     a["loads"] = {gravity()};
     a["contact"] = {floorContact()};
-    a["max_time_increment"] = 2e-4;
-    a["time"] = {{"end", 0.07}};
-    a["output"]["history_interval"] = 2e-4;
+    fixedStepRun(a, 2e-4, 0.07);
     const auto r = runContact("bounce", a);
     REQUIRE_MESSAGE(r.code == 0, r.output);
     const auto t = column(r, "time[s]"), active = column(r, "floor.active"), contact = column(r, "contact[J]");
@@ -141,9 +139,7 @@ TEST_CASE("a block sliding into a disc's rim from the side bounces back radially
                      {"nodes", "all"},
                      {"surface", {{"shape", "disc"}, {"centre", {0.0, 0.0, 0.0}}, {"normal", {0.0, 0.0, -1.0}},
                                   {"radius", 0.1}, {"thickness", 0.05}}}}};
-    a["max_time_increment"] = 2e-5;
-    a["time"] = {{"end", 0.03}};
-    a["output"]["history_interval"] = 2e-5;
+    fixedStepRun(a, 2e-5, 0.03);
     const auto r = runContact("disc_side", a);
     REQUIRE_MESSAGE(r.code == 0, r.output);
     const auto active = column(r, "plate.active"), vx = column(r, "xmin.vx[m/s]"), vx2 = column(r, "xmax.vx[m/s]");
