@@ -44,8 +44,8 @@ Analyses of the shipped plugins (see `tyrelab plugins` for all):
   explicit.dynamics      FE in steps: explicit dynamics (central differences), static by
                          Newton (KINSOL, CHOLMOD/UMFPACK) or dynamic relaxation, frequency
                          steps and modes extracted during a run (pre-stressed, contact held,
-                         shift-invert Lanczos on CHOLMOD with a Sturm check); solids, shells with
-                         layered composite sections (6 dofs per node), rigid bodies, contact
+                         Lanczos on CHOLMOD, Sturm check); solids, shells with layered
+                         composite sections (6 dofs per node), rigid bodies, contact
                          with footprints, energy balance, VTK fields, restart
   deck.abaqus            a CalculiX/Abaqus deck (C3D8/C3D8R, S4/S4R, *SHELL SECTION,
                          *CONTACT PAIR, *RIGID BODY, *STATIC, *DYNAMIC,EXPLICIT, *FREQUENCY,
