@@ -3,7 +3,7 @@
 // face x = 0: pattern from the connectivity, assembly of K and M, symbolic analysis, numeric
 // factorisation of K − σM (time, entries of L, memory), one solve, and the 20 lowest modes
 // with the Sturm check, then the Sturm check's indefinite factorisation on its own (the
-// supernodal LLT that stops, and the simplicial LDLT that counts). The target: 20
+// supernodal LLT that stops, and the LDLT that counts). The target: 20
 // lowest modes of a 300 000-dof solid model in under 60 s. Peak memory is the process's
 // maximum resident set (getrusage).
 // Usage: bench_sparse [nx ny nz [modes]]; without arguments a ladder of sizes of a tyre-like

@@ -16,7 +16,8 @@ packages=(
   libboost-dev libboost-program-options-dev   # Boost.DLL (header-only) and program_options
   libeigen3-dev nlohmann-json3-dev doctest-dev
   libsuitesparse-dev libsundials-dev          # CHOLMOD, UMFPACK; KINSOL (tyrelab_sparse)
-  libopenblas0-pthread                        # the BLAS of CHOLMOD's supernodal factorisation (2x the reference BLAS)
+  libopenblas0-serial                         # the BLAS of CHOLMOD and UMFPACK (2-5x the reference BLAS); serial:
+                                              # threaded BLAS under ctest -j2 or OpenMP oversubscribes the cores
   libspectra-dev                              # tests: an independent eigensolver beside our Lanczos
   calculix-ccx                                # tests and benchmarks: the same decks in CalculiX
   gnuplot-nox                                 # PNG plots (pngcairo terminal)

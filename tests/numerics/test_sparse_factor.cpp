@@ -1,4 +1,4 @@
-// Sparse Cholesky (CHOLMOD: supernodal LLT, simplicial LDLT for indefinite matrices) and LU:
+// Sparse Cholesky (CHOLMOD supernodal LLT; UMFPACK's diagonal-pivot LDLT for indefinite matrices) and LU:
 // solves against dense Eigen factorisations, definiteness and singularity reported by column
 // and model dof, shifts K − σM, inertia, pattern reuse.
 #include <doctest/doctest.h>
@@ -119,7 +119,7 @@ TEST_CASE("not positive definite: reported at the column and model dof where the
     CHECK(factor.inertia().negative == 1);
     CHECK(factor.inertia().positive == 5);
     CHECK(factor.solve(Eigen::VectorXd::Ones(6))[3] == doctest::Approx(-0.5));
-    CHECK(factor.statistics().method.find("simplicial LDLT") != std::string::npos);
+    CHECK(factor.statistics().method.find("LDLT") != std::string::npos);
     // Definite values on the same pattern go back to the supernodal LLT.
     a.values()[static_cast<std::size_t>(pattern->position(3, 3))] = 2.0;
     factor.factorise(a);

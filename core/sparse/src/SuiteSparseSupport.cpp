@@ -1,5 +1,7 @@
 #include "SuiteSparseSupport.hpp"
 
+#include <umfpack.h>
+
 namespace tyrelab::numerics::detail {
 
 LongIndexPattern::LongIndexPattern(const SparsityPattern& pattern)
@@ -52,6 +54,26 @@ cholmod_dense denseView(double* data, int rows, int columns)
     d.xtype = CHOLMOD_REAL;
     d.dtype = CHOLMOD_DOUBLE;
     return d;
+}
+
+void UmfpackSymbolicDeleter::operator()(void* symbolic) const
+{
+    umfpack_dl_free_symbolic(&symbolic);
+}
+
+void UmfpackNumericDeleter::operator()(void* numeric) const
+{
+    umfpack_dl_free_numeric(&numeric);
+}
+
+std::string umfpackOrderingName(double used)
+{
+    switch (static_cast<int>(used)) {
+    case UMFPACK_ORDERING_AMD: return "AMD ordering";
+    case UMFPACK_ORDERING_METIS: return "METIS nested-dissection ordering";
+    case UMFPACK_ORDERING_NONE: return "natural ordering";
+    default: return "ordering " + std::to_string(static_cast<int>(used));
+    }
 }
 
 }  // namespace tyrelab::numerics::detail

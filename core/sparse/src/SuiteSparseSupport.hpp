@@ -9,6 +9,7 @@
 
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace tyrelab::numerics::detail {
@@ -49,5 +50,17 @@ using CholmodFactor = std::unique_ptr<cholmod_factor, CholmodFactorDeleter>;
 cholmod_sparse upperTriangleView(LongIndexPattern& pattern, std::span<const double> values);
 // Columns of a dense column-major block (n × count) as CHOLMOD's dense type, without copying.
 cholmod_dense denseView(double* data, int rows, int columns);
+
+// UMFPACK's symbolic and numeric objects, freed by UMFPACK.
+struct UmfpackSymbolicDeleter {
+    void operator()(void* symbolic) const;
+};
+struct UmfpackNumericDeleter {
+    void operator()(void* numeric) const;
+};
+using UmfpackSymbolic = std::unique_ptr<void, UmfpackSymbolicDeleter>;
+using UmfpackNumeric = std::unique_ptr<void, UmfpackNumericDeleter>;
+// The ordering UMFPACK reports it used (Info[UMFPACK_ORDERING_USED]), by name.
+std::string umfpackOrderingName(double used);
 
 }  // namespace tyrelab::numerics::detail

@@ -1,5 +1,6 @@
 #include "tyrelab/numerics/sparse/SymmetricFactor.hpp"
 
+#include "DiagonalPivotLdlt.hpp"
 #include "SuiteSparseSupport.hpp"
 
 #include "tyrelab/Format.hpp"
@@ -66,14 +67,6 @@ void lltPivots(const cholmod_factor& l, Long end, std::vector<double>& d)
             d[static_cast<std::size_t>(k)] = lkk * lkk;
         }
     }
-}
-
-// D of a simplicial LDLᵀ factor: the first entry of each column of L (its unit diagonal).
-void ldltPivots(const cholmod_factor& l, std::vector<double>& d)
-{
-    const auto* p = static_cast<const Long*>(l.p);
-    const auto* x = static_cast<const double*>(l.x);
-    for (std::size_t k = 0; k < l.n; ++k) d[k] = x[p[k]];
 }
 
 // The pivot at which a supernodal LLᵀ stopped (step `minor`, column j = Perm[minor]): the
@@ -153,22 +146,26 @@ Inertia checkPivots(const SparseSymmetric& a, const Eigen::VectorXd& diagonal, c
 
 }  // namespace
 
-// Two CHOLMOD factors on one fill-reducing ordering (docs/solvers.md, "Back ends"):
-//   * supernodal LLᵀ, the fast path (dense BLAS blocks), for every matrix that is positive
-//     definite; it stops at the first pivot <= 0;
-//   * simplicial LDLᵀ without pivoting, for the matrices that are allowed to be indefinite
-//     and are (Sturm counts, tangents past a limit point): its D gives the inertia.
+// Two factors (docs/solvers.md, "Back ends"):
+//   * CHOLMOD's supernodal LLᵀ, the fast path (dense BLAS blocks), for every matrix that is
+//     positive definite; it stops at the first pivot <= 0;
+//   * an LDLᵀ without pivoting by UMFPACK's multifrontal LU on diagonal pivots
+//     (DiagonalPivotLdlt.hpp), for the matrices that are allowed to be indefinite and are
+//     (Sturm counts, tangents past a limit point): its D gives the inertia. Made on first use:
+//     it holds the matrix's both triangles.
 // A factorisation that may be indefinite tries LLᵀ first, unless it is expected to be
 // indefinite: LLᵀ is cheaper than LDLᵀ, but stopping late it can cost almost as much.
 struct SymmetricFactor::Impl {
+    enum class Factor { None, Llt, Ldlt };
     detail::CholmodCommon common;
     std::shared_ptr<const SparsityPattern> pattern;  // the analysed one (kept alive, compared by identity)
     std::unique_ptr<detail::LongIndexPattern> indices;
     detail::CholmodFactor llt{nullptr, {common.get()}};
-    detail::CholmodFactor ldlt{nullptr, {common.get()}};
-    cholmod_factor* current = nullptr;               // the factor of the last successful factorisation
+    std::unique_ptr<detail::DiagonalPivotLdlt> ldlt;
+    Factor current = Factor::None;                   // the factor of the last successful factorisation
     std::string ordering;
     std::vector<double> pivots;                      // d_k in elimination order, per pattern
+    std::vector<Long> order;                         // LDLᵀ: the column of each elimination step
     std::unique_ptr<SparseSymmetric> shifted;        // K − σM, allocated once per pattern
     FactorStatistics stats;
     Inertia inertia;
@@ -195,8 +192,8 @@ struct SymmetricFactor::Impl {
         lltPivots(*llt, minor, pivots);
         if (minor == n) {
             inertia = checkPivots(a, diagonal, perm, pivots, n, false, o);
-            release(ldlt.get());
-            record(llt.get(), "supernodal LLT");
+            if (ldlt) ldlt->release();
+            recordLlt();
             return true;
         }
         const double pivot = failedPivot(a, llt.get(), c);
@@ -208,17 +205,26 @@ struct SymmetricFactor::Impl {
         throw notPositiveDefinite(a, column, pivot, diagonal[column]);
     }
 
-    // Simplicial LDLᵀ: every pivot, hence the inertia; throws for a zero pivot.
+    // LDLᵀ: every pivot, hence the inertia; throws for a zero pivot, also where UMFPACK had to
+    // leave the diagonal (a pivot that is exactly zero at its step).
     void factoriseLdlt(const SparseSymmetric& a, const Eigen::VectorXd& diagonal, const FactorOptions& o)
     {
-        cholmod_common* c = common.get();
         release(llt.get());
-        cholmod_sparse view = detail::upperTriangleView(*indices, a.values());
-        cholmod_l_factorize(&view, ldlt.get(), c);
-        requireStatus(c, "simplicial LDLT factorisation");
-        ldltPivots(*ldlt, pivots);
-        inertia = checkPivots(a, diagonal, static_cast<const Long*>(ldlt->Perm), pivots, a.size(), true, o);
-        record(ldlt.get(), "simplicial LDLT");
+        if (!ldlt) {
+            ldlt = std::make_unique<detail::DiagonalPivotLdlt>(a.pattern());
+            order.assign(static_cast<std::size_t>(a.size()), 0);
+        }
+        const detail::DiagonalPivotLdlt::Outcome outcome = ldlt->factorise(a.values(), pivots, order);
+        if (!outcome.diagonal) {
+            const int column = static_cast<int>(order[static_cast<std::size_t>(outcome.step)]);
+            checkPivots(a, diagonal, order.data(), pivots, outcome.step, true, o);
+            throw singularMatrix(a, column, 0.0, diagonal[column]);
+        }
+        inertia = checkPivots(a, diagonal, order.data(), pivots, a.size(), true, o);
+        current = Factor::Ldlt;
+        stats.method = "UMFPACK LDLT (multifrontal, diagonal pivots), " + ldlt->ordering();
+        stats.factor_nonzeros = ldlt->factorNonzeros();
+        stats.factor_bytes = ldlt->factorBytes();
     }
 
     void finish(Clock::time_point start)
@@ -227,17 +233,16 @@ struct SymmetricFactor::Impl {
         ++stats.factorisations;
     }
 
-    void record(cholmod_factor* f, const char* kind)
+    void recordLlt()
     {
-        current = f;
-        stats.method = std::string("CHOLMOD ") + kind + ", " + ordering;
+        const cholmod_factor* f = llt.get();
+        current = Factor::Llt;
+        stats.method = "CHOLMOD supernodal LLT, " + ordering;
         const auto* counts = static_cast<const Long*>(f->ColCount);
         stats.factor_nonzeros = 0;
         for (std::size_t k = 0; k < f->n; ++k) stats.factor_nonzeros += counts[k];
-        const std::size_t n = f->n;
-        stats.factor_bytes = f->is_super ? f->xsize * sizeof(double) + f->ssize * sizeof(Long) + 3 * f->nsuper * sizeof(Long)
-                                         : f->nzmax * (sizeof(double) + sizeof(Long)) + 4 * n * sizeof(Long);
-        stats.factor_bytes += 2 * n * sizeof(Long);  // Perm, ColCount
+        stats.factor_bytes = f->xsize * sizeof(double) + f->ssize * sizeof(Long) + 3 * f->nsuper * sizeof(Long) +
+                             2 * f->n * sizeof(Long);  // + Perm, ColCount
     }
 };
 
@@ -255,7 +260,7 @@ void SymmetricFactor::analyse(const SparseSymmetric& a)
     const auto start = Clock::now();
     Impl& f = *impl_;
     cholmod_common* c = f.common.get();
-    f.current = nullptr;
+    f.current = Impl::Factor::None;
     f.llt.reset();
     f.ldlt.reset();
     f.indices = std::make_unique<detail::LongIndexPattern>(a.pattern());
@@ -267,12 +272,6 @@ void SymmetricFactor::analyse(const SparseSymmetric& a)
     f.llt.reset(cholmod_l_analyze(&view, c));
     requireStatus(c, "symbolic analysis");
     f.ordering = orderingName(c->method[c->selected].ordering);
-    // The LDLᵀ factor reuses that permutation: a second ordering run would only cost time.
-    c->nmethods = 1;
-    c->method[0].ordering = CHOLMOD_GIVEN;
-    c->supernodal = CHOLMOD_SIMPLICIAL;
-    f.ldlt.reset(cholmod_l_analyze_p(&view, static_cast<Long*>(f.llt->Perm), nullptr, 0, c));
-    requireStatus(c, "symbolic analysis (LDLT)");
     f.pattern = a.sharedPattern();
     f.pivots.assign(static_cast<std::size_t>(a.size()), 0.0);
     f.shifted.reset();
@@ -287,7 +286,7 @@ void SymmetricFactor::factorise(const SparseSymmetric& a)
     Impl& f = *impl_;
     if (f.pattern != a.sharedPattern()) analyse(a);
     const auto start = Clock::now();
-    f.current = nullptr;
+    f.current = Impl::Factor::None;
     const Eigen::VectorXd diagonal = a.diagonal();
     if (options_.require_positive_definite || !options_.expect_indefinite) {
         if (f.factoriseLlt(a, diagonal, options_)) {
@@ -317,25 +316,30 @@ void SymmetricFactor::factoriseShifted(const SparseSymmetric& k, double sigma, c
 
 bool SymmetricFactor::factorised() const
 {
-    return impl_->current != nullptr;
+    return impl_->current != Impl::Factor::None;
 }
 
 // X = A⁻¹ B for B of `columns` columns (column-major, n rows): CHOLMOD reads B in place, and
-// its X is copied out once.
+// its X is copied out once; UMFPACK solves column by column.
 void SymmetricFactor::solveInto(const double* b, int columns, double* x) const
 {
     Impl& f = *impl_;
+    const auto n = static_cast<std::size_t>(f.stats.size);
+    if (f.current == Impl::Factor::Ldlt) {
+        for (int j = 0; j < columns; ++j) f.ldlt->solve(b + j * n, x + j * n);
+        return;
+    }
     cholmod_common* c = f.common.get();
     cholmod_dense rhs = detail::denseView(const_cast<double*>(b), f.stats.size, columns);
-    cholmod_dense* solution = cholmod_l_solve(CHOLMOD_A, f.current, &rhs, c);
+    cholmod_dense* solution = cholmod_l_solve(CHOLMOD_A, f.llt.get(), &rhs, c);
     requireStatus(c, "solve");
-    std::copy_n(static_cast<const double*>(solution->x), static_cast<std::size_t>(f.stats.size) * columns, x);
+    std::copy_n(static_cast<const double*>(solution->x), n * columns, x);
     cholmod_l_free_dense(&solution, c);
 }
 
 Eigen::VectorXd SymmetricFactor::solve(const Eigen::VectorXd& b) const
 {
-    if (!impl_->current) throw NumericalError("sparse Cholesky (CHOLMOD): solve before a successful factorisation");
+    if (!factorised()) throw NumericalError("sparse Cholesky (CHOLMOD): solve before a successful factorisation");
     if (b.size() != impl_->stats.size)
         throw InputError::at("sparse Cholesky solve", "right-hand side", std::to_string(impl_->stats.size) + " entries",
                              std::to_string(b.size()));
@@ -346,7 +350,7 @@ Eigen::VectorXd SymmetricFactor::solve(const Eigen::VectorXd& b) const
 
 Eigen::MatrixXd SymmetricFactor::solveMany(const Eigen::MatrixXd& b) const
 {
-    if (!impl_->current) throw NumericalError("sparse Cholesky (CHOLMOD): solve before a successful factorisation");
+    if (!factorised()) throw NumericalError("sparse Cholesky (CHOLMOD): solve before a successful factorisation");
     if (b.rows() != impl_->stats.size)
         throw InputError::at("sparse Cholesky solve", "right-hand sides", std::to_string(impl_->stats.size) + " rows",
                              std::to_string(b.rows()));

@@ -21,23 +21,6 @@ double secondsSince(Clock::time_point start)
     return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-std::string orderingName(double used)
-{
-    switch (static_cast<int>(used)) {
-    case UMFPACK_ORDERING_AMD: return "AMD ordering";
-    case UMFPACK_ORDERING_METIS: return "METIS nested-dissection ordering";
-    case UMFPACK_ORDERING_NONE: return "natural ordering";
-    default: return "ordering " + std::to_string(static_cast<int>(used));
-    }
-}
-
-struct SymbolicDeleter {
-    void operator()(void* symbolic) const { umfpack_dl_free_symbolic(&symbolic); }
-};
-struct NumericDeleter {
-    void operator()(void* numeric) const { umfpack_dl_free_numeric(&numeric); }
-};
-
 }  // namespace
 
 // UMFPACK's multifrontal LU (dense BLAS-3 fronts) rather than KLU: on FE tangents it factorises
@@ -46,8 +29,8 @@ struct NumericDeleter {
 struct UnsymmetricFactor::Impl {
     std::shared_ptr<const SparsityPattern> pattern;
     std::unique_ptr<detail::LongIndexPattern> indices;
-    std::unique_ptr<void, SymbolicDeleter> symbolic;
-    std::unique_ptr<void, NumericDeleter> numeric;
+    detail::UmfpackSymbolic symbolic;
+    detail::UmfpackNumeric numeric;
     std::array<double, UMFPACK_CONTROL> control{};
     std::array<double, UMFPACK_INFO> info{};
     FactorStatistics stats;
@@ -116,7 +99,7 @@ void UnsymmetricFactor::factorise(const SparseUnsymmetric& a)
     ++f.stats.factorisations;
     if (status != UMFPACK_OK) f.numeric.reset();
     f.require(status, "numeric factorisation");
-    f.stats.method = "UMFPACK multifrontal LU, " + orderingName(f.info[UMFPACK_ORDERING_USED]);
+    f.stats.method = "UMFPACK multifrontal LU, " + detail::umfpackOrderingName(f.info[UMFPACK_ORDERING_USED]);
     f.stats.factor_nonzeros = static_cast<std::int64_t>(f.info[UMFPACK_LNZ] + f.info[UMFPACK_UNZ]);
     f.stats.factor_bytes = static_cast<std::size_t>(f.info[UMFPACK_NUMERIC_SIZE] * f.info[UMFPACK_SIZE_OF_UNIT]);
 }

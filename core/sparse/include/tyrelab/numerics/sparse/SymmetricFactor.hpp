@@ -10,10 +10,11 @@
 //   * Sturm-sequence counts: by Sylvester's law of inertia the number of negative pivots of
 //     K − σM is the number of eigenvalues below σ, which proves that no mode was missed.
 //
-// Back end: CHOLMOD (SuiteSparse, int64 interface) with the ordering CHOLMOD chooses (METIS
-// nested dissection on 3-D meshes). Positive definite matrices take the supernodal LLᵀ; a
-// matrix allowed to be indefinite that is indefinite is factorised again as simplicial LDLᵀ
-// without pivoting, whose D gives the inertia (docs/solvers.md, "Back ends", has the costs).
+// Back end: SuiteSparse (int64 interfaces). Positive definite matrices take CHOLMOD's
+// supernodal LLᵀ with the ordering CHOLMOD chooses (METIS nested dissection on 3-D meshes); a
+// matrix allowed to be indefinite that is indefinite is factorised again as an LDLᵀ without
+// pivoting, UMFPACK's multifrontal LU on diagonal pivots, whose D gives the inertia
+// (docs/solvers.md, "Back ends", has the costs).
 // statistics().method names the factor used. The back end stays behind a pimpl: callers and
 // the installed headers never see CHOLMOD.
 //
