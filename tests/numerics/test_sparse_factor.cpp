@@ -180,6 +180,28 @@ TEST_CASE("a free rigid-body mode is a singular matrix, named as such")
     }
 }
 
+TEST_CASE("an indefinite matrix with a zero pivot is singular for the LDLT without pivoting")
+{
+    // [[0, 1, 0], [1, 0, 0], [0, 0, 1]]: eigenvalues -1, 1, 1 (not singular), but every
+    // symmetric elimination order meets a zero pivot first in the 2 x 2 block; UMFPACK has to
+    // leave the diagonal there, and the inertia of an LDLT without pivoting does not exist.
+    const std::vector<Eigen::Triplet<double>> t{{0, 0, 0.0}, {0, 1, 1.0}, {1, 1, 0.0}, {2, 2, 1.0}};
+    SymmetricFactor factor({.require_positive_definite = false, .expect_indefinite = true});
+    try {
+        factor.factorise(SparseSymmetric::fromTriplets(3, t));
+        FAIL("expected a FactorisationError");
+    } catch (const FactorisationError& e) {
+        CHECK(std::string(e.what()).find("singular matrix at column") != std::string::npos);
+        CHECK(e.column() <= 1);
+    }
+    // Shifted by 1/2 on the diagonal it factorises: eigenvalues -1/2, 3/2, 3/2.
+    const std::vector<Eigen::Triplet<double>> shifted{{0, 0, 0.5}, {0, 1, 1.0}, {1, 1, 0.5}, {2, 2, 1.5}};
+    factor.factorise(SparseSymmetric::fromTriplets(3, shifted));
+    CHECK(factor.inertia().negative == 1);
+    CHECK(factor.inertia().positive == 2);
+    CHECK(factor.solve(Eigen::Vector3d(1.5, 1.5, 1.5)).isApprox(Eigen::Vector3d(1.0, 1.0, 1.0), 1e-12));
+}
+
 TEST_CASE("K − σM: solves against dense, inertia = eigenvalues below σ (Sturm count)")
 {
     const int n = 40;
