@@ -72,7 +72,7 @@ TEST_CASE("soil.identify from SPH tests, FE sinkage beside: all seven parameters
         CHECK(soil["c"].get<double>() + m["normal_pressure"].get<double>() * tanPhi ==
               doctest::Approx(m["shear_strength"].get<double>()).epsilon(0.2));
     // Bekker exponents of a bearing soil by either method: between linear-elastic-like 1 and
-    // rigid-plastic 0 (measured 0.72 SPH, 0.87 FE; 0.73 and 0.66 in the README example).
+    // rigid-plastic 0 (measured 0.72 SPH, 0.87 FE; 0.73 and 0.73 in the README example).
     for (const double n : {soil["n"].get<double>(), s["compare_sinkage"]["n"].get<double>()}) {
         CHECK(n > 0.2);
         CHECK(n < 1.2);
