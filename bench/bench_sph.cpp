@@ -3,8 +3,8 @@
 // passes, both sides of a pair = particle-steps x mean neighbours) on 1 and 2 threads, for
 // cubes of ~10^4, 10^5 and 10^6 particles of Tait water (fluid.tait) falling under gravity onto
 // a floor wall (moving particles: the neighbour lists are rebuilt as in a run), and the ~10^4
-// cube of the soil law the target names (soil_and_foam, hd_wet_sand of the plugin
-// soil_materials). Each step has two neighbour passes (momentum; velocity gradient) plus the
+// and ~10^5 cubes of the soil law the target names (soil_and_foam, hd_wet_sand of the
+// plugin soil_materials). Each step has two neighbour passes (momentum; velocity gradient) plus the
 // material update; rebuilds and ghosts are included. The best of three timings of a few steps
 // is reported, and the load average, since the machine is shared; run it with
 // OMP_WAIT_POLICY=PASSIVE there (as tyrelab itself does), or spinning workers make 2 threads
@@ -88,7 +88,8 @@ int main(int argc, char** argv)
         int n;
         const json& material;
     };
-    for (const Case& c : {Case{"water", 22, water}, Case{"soil", 22, soilLaw}, Case{"water", 46, water}, Case{"water", 100, water}}) {
+    for (const Case& c : {Case{"water", 22, water}, Case{"soil", 22, soilLaw}, Case{"water", 46, water}, Case{"soil", 46, soilLaw},
+                          Case{"water", 100, water}}) {
         const int n = c.n;
         if (double(n) * n * n > 1.2 * largest) break;
         const auto root = std::make_shared<const json>(json{{"analysis", analysisFor(n, c.material)}});
