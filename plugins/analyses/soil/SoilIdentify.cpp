@@ -14,21 +14,27 @@ namespace tyrelab::soiltest {
 
 namespace {
 
-// The sub-test's object with the shared soil and its type, at the user's JSON path, so its
-// errors name /analysis/plate_sinkage/... as written. `inherited` keys fill those it lacks.
-std::shared_ptr<Analysis> makeTest(const ConfigNode& node, const Registry& registry, const std::string& key,
-                                   const std::string& type, const json& inherited = json::object())
+// The user's object `key` with `set` keys set (a type, the shared soil, ...) and `inherited`
+// keys filling those it lacks, at the user's JSON path, so its errors name
+// /analysis/plate_sinkage/... as written.
+ConfigNode subObject(const ConfigNode& node, const std::string& key, const json& set, const json& inherited = json::object())
 {
     json analysis = node.value();
     json& sub = analysis[key];
-    sub["type"] = type;
-    sub["soil"] = analysis["soil"];
+    for (const auto& [k, v] : set.items()) sub[k] = v;
     for (const auto& [k, v] : inherited.items())
         if (!sub.contains(k)) sub[k] = v;
     auto root = std::make_shared<json>();
     (*root)[node.pointer()] = analysis;
+    return ConfigNode(root, node.source(), node.pointer() / key);
+}
+
+// A sub-test of the given type on the shared soil.
+std::shared_ptr<Analysis> makeTest(const ConfigNode& node, const Registry& registry, const std::string& key,
+                                   const std::string& type, const json& inherited = json::object())
+{
     return registry.create<Analysis>(ComponentKind::Analysis,
-                                     ConfigNode(root, node.source(), node.pointer() / key));
+                                     subObject(node, key, {{"type", type}, {"soil", node["soil"].value()}}, inherited));
 }
 
 // Runs identify.NAME on `data` with the user's `options` (its keys but data) into
@@ -132,14 +138,8 @@ SoilIdentify::SoilIdentify(const ConfigNode& node, const Registry& registry)
         if (node["identify_shear"].has(own))
             throw node["identify_shear"][own].fail(std::string("is set by soil.identify"));
     shearOptions_ = node["identify_shear"].value();
-    {
-        json analysis = node.value();
-        analysis["identify_shear"]["type"] = "identify.shear";
-        analysis["identify_shear"]["data"] = "shear_box/shear_box.csv";
-        auto root = std::make_shared<json>();
-        (*root)[node.pointer()] = analysis;
-        registry.validate(ComponentKind::Analysis, ConfigNode(root, node.source(), node.pointer() / "identify_shear"));
-    }
+    registry.validate(ComponentKind::Analysis,
+                      subObject(node, "identify_shear", {{"type", "identify.shear"}, {"data", "shear_box/shear_box.csv"}}));
     // identify.bekker fits k_c and k_phi over the radii: at least two per sinkage test.
     const auto requireRadii = [&](const char* key) {
         if (!node[key].has("plate_radii") || node[key]["plate_radii"].value().size() < 2)
