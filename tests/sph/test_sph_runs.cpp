@@ -374,7 +374,7 @@ TEST_CASE("sph determinism: two runs on two threads are identical, one thread ag
     CHECK(worst < 1e-10);
 }
 
-TEST_CASE("sph bad input: spacing larger than the body, unknown kernel, plate larger than the box exit 2 with the path")
+TEST_CASE("sph bad input: spacing larger than the body, unknown kernel, plate larger than the box, a negative support margin exit 2 with the path")
 {
     json a = damBreak(0.1, 0.1, false);
     a["bodies"][0]["spacing"] = 1.5;
@@ -415,6 +415,13 @@ TEST_CASE("sph bad input: spacing larger than the body, unknown kernel, plate la
     r = runSph("bad_smoothing", a);
     CHECK(r.code == 2);
     CHECK(r.output.find("/analysis/smoothing") != std::string::npos);
+
+    a = damBreak(0.1, 0.1, false);
+    a["neighbour_search"] = {{"support_margin", -0.01}};
+    r = runSph("bad_support_margin", a);
+    CHECK(r.code == 2);
+    CHECK(r.output.find("/analysis/neighbour_search/support_margin") != std::string::npos);
+    CHECK(!std::filesystem::exists(r.dir));
 }
 
 TEST_CASE("a dry-sand column of aspect ratio 1 collapses to the run-out of Lube et al. 2005, (L - L0)/L0 = 1.2 a")
