@@ -32,7 +32,8 @@ TEST_CASE("shear box: the peak shear stress of a Drucker-Prager soil is its simp
 {
     // At failure the soil flows in shear on the horizontal plane with no volume change (psi = 0)
     // and no lateral strain, so its deviator is the shear stress alone: tau = sqrt(J2') =
-    // eta sigma_n + xi c. Measured (rigid top plate): 1.02, 0.97, 0.90 at 50, 100, 200 kPa.
+    // eta sigma_n + xi c. Measured (rigid top plate, the force on the fixed half): 1.00, 0.97, 0.90 at
+    // 50, 100, 200 kPa.
     const auto r = runSoilTest("sb_dp", {{"type", "soil.shear_box"},
                                          {"soil", dpSoil},
                                          {"normal_pressures", {50e3, 100e3, 200e3}},
@@ -68,8 +69,8 @@ TEST_CASE("shear box bad input: odd division in height, empty pressure list")
 TEST_CASE("SPH shear box: Drucker-Prager peak and steady flow against eta sigma + xi c, plate and frame equilibrium")
 {
     // 10 x 5 x 6 particles of 40 mm (coarse, for CI; 20 mm gives the same to 1 %). The SPH box
-    // overshoots before it flows: measured peak / (eta sigma + xi c) 1.22 and 1.03 at 50 and
-    // 200 kPa; the steady flow of the second half of the travel 1.02 and 0.97.
+    // overshoots before it flows: measured peak / (eta sigma + xi c) 1.17 and 1.02 at 50 and
+    // 200 kPa; the steady flow of the second half of the travel 1.03 and 0.99.
     const auto r = runSoilTest("sb_sph", {{"type", "soil.shear_box"},
                                           {"method", "sph"},
                                           {"soil", dpSoil},
@@ -135,5 +136,54 @@ TEST_CASE("shear box bad input: keys of the other method, a spacing that misses 
     CHECK(r.code == 2);
     CHECK(r.output.find("/analysis/spacing") != std::string::npos);
     CHECK(r.output.find("whole number") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(r.dir));
+}
+
+TEST_CASE("SPH constant-area shear box: Drucker-Prager residual strength over 100 mm, and the damping impulse only the moving half carries")
+{
+    // The lower half 100 mm longer under fixed frictionless flanges: the shear plane keeps the
+    // cross-section over the whole travel. 20 mm particles (2700). Measured residual / (eta sigma
+    // + xi c): 1.07 at 50 and 200 kPa (the flush box parts: 0.94, 0.91).
+    const auto r = runSoilTest("sb_sph_area", {{"type", "soil.shear_box"},
+                                               {"method", "sph"},
+                                               {"soil", dpSoil},
+                                               {"normal_pressures", {50e3, 200e3}},
+                                               {"spacing", 0.02},
+                                               {"shear_displacement", 0.1},
+                                               {"constant_area", true}},
+                               json{"soil", "sph", "materials", "soil_materials"});
+    REQUIRE_MESSAGE(r.code == 0, r.output);
+    const auto s = r.summary();
+    REQUIRE(s["tests"].size() == 2);
+    for (const auto& test : s["tests"])
+        CHECK(test["residual_shear_stress"].get<double>() == doctest::Approx(dpStrength(test["normal_pressure"])).epsilon(0.10));
+
+    // The lower half (0.5 x 0.2 x 0.12 m of soil) moves 100 mm from rest to rest: the impulse of
+    // its frame's force beyond the fixed half's is that of the mass-weighted damping alone,
+    // alpha M travel (its inertia's impulse vanishes), alpha = 4 pi zeta f1 with f1 = c/(4H).
+    const double modulus = 20e6 * 0.7 / (1.3 * 0.4), f1 = std::sqrt(modulus / 1600.0) / (4.0 * 0.24);
+    const double alpha = 4.0 * std::numbers::pi * 0.05 * f1, mass = 1600.0 * 0.5 * 0.2 * 0.12;
+    const double duration = s["duration"];
+    for (const char* run : {"sph_p50kPa", "sph_p200kPa"}) {
+        const auto history = tyrelab::CsvTable::read(r.dir / run / "history.csv");
+        CHECK(history.numbers("soil_lower.x_min[m]").front() == doctest::Approx(-0.1 + 0.01));
+        const auto t = history.numbers("time[s]");
+        std::vector<double> excess(t.size(), 0.0);
+        for (const char* part : {"lower_xmin", "lower_xmax", "zmin", "upper_xmin", "upper_xmax", "top_plate", "flange_xmin", "flange_xmax"}) {
+            const auto f = history.numbers(std::string(part) + ".fx[N]");
+            for (std::size_t i = 0; i < t.size(); ++i) excess[i] += f[i];
+        }
+        double impulse = 0.0;
+        for (std::size_t i = 1; i < t.size(); ++i)
+            if (t[i - 1] >= duration * (1.0 - 1e-9)) impulse += 0.5 * (excess[i] + excess[i - 1]) * (t[i] - t[i - 1]);
+        CHECK(-impulse == doctest::Approx(alpha * mass * 0.1).epsilon(0.05));
+    }
+}
+
+TEST_CASE("shear box bad input: constant_area with method fe")
+{
+    const auto r = runSoilTest("sb_fe_area", {{"type", "soil.shear_box"}, {"soil", "hd_wet_sand"}, {"constant_area", true}});
+    CHECK(r.code == 2);
+    CHECK(r.output.find("/analysis/constant_area: is a key of method sph only") != std::string::npos);
     CHECK_FALSE(std::filesystem::exists(r.dir));
 }

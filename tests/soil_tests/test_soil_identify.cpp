@@ -64,8 +64,8 @@ TEST_CASE("soil.identify from SPH tests, FE sinkage beside: all seven parameters
     for (const char* key : {"n", "k_c", "k_phi", "r2", "fit_rms"}) CHECK(s["compare_sinkage"].contains(key));
     // The identified strength against the law's own simple-shear strength (SPH box of 40 mm
     // particles sheared 20 mm, residual strength of the second half of the travel: measured
-    // +10 % at 50 kPa, -15 % at 150 kPa; the peaks gave +22 % and -4.4 %). The README example's
-    // finer travel does better (docs/soil-tests.md).
+    // +9 % at 50 kPa, -16 % at 150 kPa). The README example's constant-area box of 20 mm
+    // particles does better (docs/soil-tests.md).
     CHECK(r.summary()["shear_strength"] == "residual");
     const double tanPhi = std::tan(soil["phi_deg"].get<double>() * std::numbers::pi / 180.0);
     for (const auto& m : s["material_strength"])

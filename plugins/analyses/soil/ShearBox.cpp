@@ -35,13 +35,16 @@ ParamSet ShearBox::params()
     p.number("spacing", "SPH particle spacing; the half-height a whole number of spacings (default 0.02, soil.md: 10 mm)")
         .inUnit("m")
         .positive();
+    p.boolean("constant_area",
+              "SPH: the lower half longer by the travel under fixed frictionless flanges, so the shear plane keeps "
+              "the cross-section over the whole travel (default false: the halves of soil.md's box part)");
     p.number("shear_displacement", "travel of the lower half (soil.md: 40-100 mm)").inUnit("m").positive().withDefault(0.04);
     return p;
 }
 
 ShearBox::ShearBox(const ConfigNode& node, const Registry& registry) : method_(node.string("method"))
 {
-    refuseOtherMethodKeys(node, method_, {"divisions"}, {"spacing"});
+    refuseOtherMethodKeys(node, method_, {"divisions"}, {"spacing", "constant_area"});
     const auto size = node.numbers("box", 3), div = numbersOr(node, "divisions", 3, defaultDivisions);
     for (std::size_t i = 0; i < 3; ++i) {
         if (!(size[i] > 0.0)) throw node["box"][i].error("a positive size in m");
@@ -70,10 +73,11 @@ ShearBox::ShearBox(const ConfigNode& node, const Registry& registry) : method_(n
     for (const auto& sigma : list.value()) {
         const ShearBoxSetup setup{size[0], size[1], size[2], sigma.get<double>(), node.number("shear_displacement"),
                                   duration_, f1, node.number("damping_fraction"), node.integer("points"),
-                                  soil.density, soil.config};
-        json analysis = method_ == "fe" ? feShearBox(setup, div) : sphShearBox(setup, spacing);
-        tests_.push_back({setup.normalPressure, EngineRun(node, registry, std::move(analysis),
-                                                          method_ == "fe" ? fePlugins(false) : sphPlugins())});
+                                  soil.density, soil.config, node.has("constant_area") && node.boolean("constant_area")};
+        ShearBoxModel model = method_ == "fe" ? feShearBox(setup, div) : sphShearBox(setup, spacing);
+        tests_.push_back({setup.normalPressure,
+                          EngineRun(node, registry, std::move(model.analysis), method_ == "fe" ? fePlugins(false) : sphPlugins()),
+                          std::move(model.fixedHalf)});
     }
 }
 
@@ -101,8 +105,8 @@ void ShearBox::run(RunContext& ctx)
             const CsvTable history = CsvTable::read(dir / "history.csv");
             const auto t = history.numbers("time[s]"), ux = history.numbers(frameTravel);
             std::vector<double> fx(t.size(), 0.0);
-            for (const char* part : lowerFrame) {
-                const auto f = history.numbers(std::string(part) + ".fx[N]");
+            for (const auto& part : test.fixedHalf) {
+                const auto f = history.numbers(part + ".fx[N]");
                 for (std::size_t i = 0; i < t.size(); ++i) fx[i] += f[i];
             }
             // Residual: the mean over the second half of the travel, the steady flow that follows

@@ -5,7 +5,7 @@
 // moves horizontally. FE (one-point hexahedra, the walls as boundary conditions) or SPH (a
 // particle lattice, the walls as rigid bodies), ShearBoxModels.hpp. Two phases per normal
 // pressure: consolidation (force ramped), then shear (lower half displaced). Shear stress = the
-// lower frame's horizontal force over the block's cross-section L × W.
+// fixed half's horizontal force over the block's cross-section L × W.
 #include "EngineRun.hpp"
 #include "SoilMaterial.hpp"
 
@@ -27,6 +27,7 @@ private:
     struct Test {
         double normalPressure;
         EngineRun engine;
+        std::vector<std::string> fixedHalf;  // parts whose x forces sum to the shear force
     };
     std::string method_;
     double area_, duration_;

@@ -18,7 +18,7 @@ json movedX(const char* set, double d) { return {{"nodes", set}, {"type", "displ
 
 }  // namespace
 
-json feShearBox(const ShearBoxSetup& b, const std::vector<double>& div)
+ShearBoxModel feShearBox(const ShearBoxSetup& b, const std::vector<double>& div)
 {
     const double L = b.length, W = b.width, H = b.height, mid = 0.5 * H;
     const double tol = 0.25 * std::min({L / div[0], W / div[1], H / div[2]});
@@ -38,7 +38,7 @@ json feShearBox(const ShearBoxSetup& b, const std::vector<double>& div)
     const json ramped = {{"type", "rigid_body_force"}, {"rigid_body", "top_plate"}, {"force", force}, {"curve", "ramp"}};
     const json kept = {{"type", "rigid_body_force"}, {"rigid_body", "top_plate"}, {"force", force}};
     const json damping = {{{"fraction", b.dampingFraction}, {"frequency_hz", b.f1}}};
-    return {
+    json analysis = {
         {"type", "explicit.dynamics"},
         {"mesh",
          {{"type", "block"},
@@ -64,6 +64,8 @@ json feShearBox(const ShearBoxSetup& b, const std::vector<double>& div)
           {{"name", "shear"}, {"duration", b.duration}, {"boundary", walls(b.shearDisplacement)}, {"loads", {kept}}, {"damping", damping}}}},
         {"time", {{"safety", 0.9}}},
         {"output", {{"history_interval", b.duration / static_cast<double>(b.points)}}}};
+    // The plate's x reaction is that of its nodes, the set zmax.
+    return {std::move(analysis), {"upper_xmin", "upper_xmax", "zmax"}};
 }
 
 }  // namespace tyrelab::soiltest
