@@ -53,7 +53,8 @@ Analyses of the shipped plugins (see `tyrelab plugins` for all):
   sph.dynamics           SPH particles with any material (soil, fluid): walls, symmetry,
                          rigid plates moved or driven by loads, forces in the history, .vtp
   soil.*                 virtual soil lab: confined_compression, plate_sinkage, shear_box
-                         (FE or SPH), identify (Bekker and shear parameters), block_eigen
+                         (FE or SPH; constant-area SPH box), identify (Bekker and shear
+                         parameters), block_eigen
   composite.halpin_tsai  cord-rubber ply constants from cords and rubber
   composite.laminate     classical laminate theory: A, B, D of a ply stack
   material.point         one material point along a strain or stress path
