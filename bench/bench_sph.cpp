@@ -2,8 +2,8 @@
 // interactions per second (pairs within the kernel support summed over the steps' force
 // passes, both sides of a pair = particle-steps x mean neighbours) on 1 and 2 threads, for
 // cubes of ~10^4, 10^5 and 10^6 particles of Tait water (fluid.tait) falling under gravity onto
-// a floor wall (moving particles: the neighbour lists are rebuilt as in a run), and the ~10^4
-// and ~10^5 cubes of the soil law the issue's target names (soil_and_foam, hd_wet_sand of the
+// a floor wall (moving particles: the neighbour lists are rebuilt as in a run), and cubes of
+// the same sizes of the soil law the issue's target names (soil_and_foam, hd_wet_sand of the
 // plugin soil_materials). Each step has two neighbour passes (momentum; velocity gradient) plus the
 // material update; rebuilds and ghosts are included. The best of three timings of a few steps
 // is reported, and the load average, since the machine is shared; run it with
@@ -11,7 +11,7 @@
 // slower than 1. "per CPU-s" divides by the process CPU time of the timed steps instead of the
 // wall time: the throughput per busy core, much less sensitive to the other users of the
 // machine. "compactions" counts the compactions of the lists to the kernel supports per step
-// (SupportList.hpp; at most two). Target of the issue: >= 1.5e8 interactions/s on 2 cores.
+// (SupportList.hpp; at most two), "rebuilds" the neighbour-list rebuilds per step. Target of the issue: >= 1.5e8 interactions/s on 2 cores.
 // Usage: bench_sph [largest particle count, default 1000000] [thread counts, default 1 2]
 #include "SphModel.hpp"
 #include "SphSolver.hpp"
@@ -81,15 +81,15 @@ int main(int argc, char** argv)
     soil::registerSoilMaterials(soilRegistrar);
     const ParamSet params = SphModel::params();
     std::printf("load average %.2f\n", loadAverage());
-    std::printf("%-6s %10s %8s %7s %14s %16s %16s %10s %12s\n", "law", "particles", "threads", "steps", "particle-st/s",
-                "interactions/s", "per CPU-s", "neighbours", "compactions");
+    std::printf("%-6s %10s %8s %7s %14s %16s %16s %10s %12s %9s\n", "law", "particles", "threads", "steps", "particle-st/s",
+                "interactions/s", "per CPU-s", "neighbours", "compactions", "rebuilds");
     struct Case {
         const char* law;
         int n;
         const json& material;
     };
     for (const Case& c : {Case{"water", 22, water}, Case{"soil", 22, soilLaw}, Case{"water", 46, water}, Case{"soil", 46, soilLaw},
-                          Case{"water", 100, water}}) {
+                          Case{"water", 100, water}, Case{"soil", 100, soilLaw}}) {
         const int n = c.n;
         if (double(n) * n * n > 1.2 * largest) break;
         const auto root = std::make_shared<const json>(json{{"analysis", analysisFor(n, c.material)}});
@@ -99,7 +99,8 @@ int main(int argc, char** argv)
         const int steps = n < 50 ? 40 : (n < 80 ? 10 : 3);
         for (int threads : threadCounts) {
             omp_set_num_threads(threads);
-            double best = 1e300, bestCpu = 0.0, bestInteractions = 0.0, bestParticleSteps = 0.0, bestCompactions = 0.0;
+            double best = 1e300, bestCpu = 0.0, bestInteractions = 0.0, bestParticleSteps = 0.0, bestCompactions = 0.0,
+                   bestRebuilds = 0.0;
             for (int repeat = 0; repeat < (n < 80 ? 3 : 1); ++repeat) {
                 SphModel model = SphModel::build(node["analysis"], registry);
                 SphSolver solver(model);
@@ -115,11 +116,12 @@ int main(int argc, char** argv)
                     bestInteractions = solver.statistics().interactions - before.interactions;
                     bestParticleSteps = solver.statistics().particleSteps - before.particleSteps;
                     bestCompactions = double(solver.statistics().compactions - before.compactions) / steps;
+                    bestRebuilds = double(solver.statistics().rebuilds - before.rebuilds) / steps;
                 }
             }
-            std::printf("%-6s %10d %8d %7d %14.3e %16.3e %16.3e %10.1f %12.2f\n", c.law, n * n * n, threads, steps,
+            std::printf("%-6s %10d %8d %7d %14.3e %16.3e %16.3e %10.1f %12.2f %9.2f\n", c.law, n * n * n, threads, steps,
                         bestParticleSteps / best, bestInteractions / best, bestInteractions / bestCpu,
-                        bestInteractions / bestParticleSteps, bestCompactions);
+                        bestInteractions / bestParticleSteps, bestCompactions, bestRebuilds);
             std::fflush(stdout);
         }
     }

@@ -200,7 +200,7 @@ add_dependencies(test_solid_shell tyrelab tyrelab_explicit tyrelab_meshing tyrel
 # closed forms (hydrostatics, P-wave speed, friction, weight) and the dam-break experiment of
 # Koshizuka & Oka (1996); determinism; bad input.
 tyrelab_add_test(test_sph
-  SOURCES sph/test_kernels.cpp sph/test_tait_fluid.cpp sph/test_sph_runs.cpp
+  SOURCES sph/test_kernels.cpp sph/test_sph_numerics.cpp sph/test_tait_fluid.cpp sph/test_sph_runs.cpp
   LIBRARIES tyrelab_sph_lib tyrelab_fluid_lib)
 add_dependencies(test_sph tyrelab tyrelab_sph tyrelab_fluid tyrelab_materials tyrelab_soil_materials)
 

@@ -1,38 +1,40 @@
 #include "ContactSurface.hpp"
 
+#include "OrderedSum.hpp"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace tyrelab::sph {
 
-// Serial over particles: a few flops per particle and surface, well below the pair loops, and
-// the reaction sums come out in one fixed order (deterministic for any thread count).
+// Parallel over particles, each surface in turn; the reaction sums come out in a fixed order
+// for a given thread count (OrderedSum.hpp).
 double applyContacts(std::vector<ContactSurface>& surfaces, ParticleSet& p, double time)
 {
     double power = 0.0;
     for (ContactSurface& s : surfaces) {
-        s.force.setZero();
-        s.moment.setZero();
-        s.stiffness = 0.0;
         const Vec3 vs = s.motion.velocityAt(time);
         const Vec3 ref = s.referencePoint();
-        for (std::size_t i = 0; i < p.real; ++i) {
+        // Per particle: stiffness, the force on the surface (3), its moment about ref (3), power.
+        const auto sums = orderedSum<8>(p.real, [&](std::size_t i) {
+            std::array<double, 8> out{};
             const double r = 0.5 * p.spacing[i];
             Vec3 n;
             const double d = s.shape.distance(p.x[i] - s.motion.displacement, n);
-            if (d >= r) continue;
+            if (d >= r) return out;
             const double m = p.mass[i];
             const double k = s.penaltyScale * p.rho0[i] * p.soundSpeed[i] * p.soundSpeed[i] * p.spacing[i];
             double fn = 0.0;
             if (s.formulation == ContactSurface::Formulation::Penalty) {
                 fn = k * (r - d);
-                s.stiffness += k;
+                out[0] = k;
             } else {
                 const double q = r / std::max(d, 0.25 * r);
                 fn = 0.25 * k * r * (q * q * q * q - 1.0);
-                s.stiffness += k * q * q * q * q * q;
+                out[0] = k * q * q * q * q * q;
             }
             const Vec3 vrel = p.v[i] - vs;
             const double vn = vrel.dot(n);
@@ -43,11 +45,15 @@ double applyContacts(std::vector<ContactSurface>& surfaces, ParticleSet& p, doub
             const double slip = vt.norm();
             if (s.friction > 0.0 && slip > 0.0) f -= std::min(s.friction * fn, stick * slip) / slip * vt;
             p.a[i] += f / m;
-            power += f.dot(p.v[i]);
             const Vec3 contactPoint = p.x[i] - d * n;
-            s.force -= f;
-            s.moment -= (contactPoint - ref).cross(f);
-        }
+            const Vec3 moment = (contactPoint - ref).cross(f);
+            out = {out[0], -f[0], -f[1], -f[2], -moment[0], -moment[1], -moment[2], f.dot(p.v[i])};
+            return out;
+        });
+        s.stiffness = sums[0];
+        s.force = Vec3(sums[1], sums[2], sums[3]);
+        s.moment = Vec3(sums[4], sums[5], sums[6]);
+        power += sums[7];
     }
     return power;
 }

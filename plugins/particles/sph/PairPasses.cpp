@@ -226,9 +226,11 @@ double forcePass(ParticleSet& p, const ForceRecords& q, const SupportList& list,
                 p.neighbours[i] = std::int32_t(sums.total(4, i));
             });
     });
-    double interactions = 0.0;
-    for (std::size_t i = 0; i < p.real; ++i) interactions += double(p.neighbours[i]);
-    return interactions;
+    // An integer sum: the same in any order.
+    long long interactions = 0;
+#pragma omp parallel for schedule(static) reduction(+ : interactions)
+    for (std::size_t i = 0; i < p.real; ++i) interactions += p.neighbours[i];
+    return double(interactions);
 }
 
 void ratePass(ParticleSet& p, const RateRecords& q, const SupportList& list, const PairSchedule& schedule,

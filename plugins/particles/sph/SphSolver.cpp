@@ -1,5 +1,7 @@
 #include "SphSolver.hpp"
 
+#include "CubeRoot.hpp"
+#include "OrderedSum.hpp"
 #include "PairPasses.hpp"
 
 #include "tyrelab/Errors.hpp"
@@ -11,6 +13,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -56,6 +59,20 @@ void parallelFor(std::size_t n, Fn&& body)
     if (failure) std::rethrow_exception(failure);
 }
 
+// H = CSLH s (rho0/rho)^(1/3) within HMIN s and HMAX s (docs/sph.md). The bounds are applied to
+// the density ratio, so the cube root, from the last step's H, is always of a value in range.
+void adaptSmoothingLengths(double* __restrict h, const double* __restrict spacing,
+                                              const double* __restrict rho0, const double* __restrict rho, std::size_t n,
+                                              const SphSettings& s)
+{
+    const double lo = s.hmin / s.cslh, hi = s.hmax / s.cslh, lo3 = lo * lo * lo, hi3 = hi * hi * hi;
+#pragma omp simd
+    for (std::size_t q = 0; q < n; ++q) {
+        const double ratio = std::clamp(rho0[q] / rho[q], lo3, hi3), scale = s.cslh * spacing[q];
+        h[q] = scale * std::clamp(cubeRootNear(ratio, h[q] / scale), lo, hi);
+    }
+}
+
 }  // namespace
 
 SphSolver::SphSolver(SphModel& model) : m_(model)
@@ -80,7 +97,6 @@ SphSolver::SphSolver(SphModel& model) : m_(model)
         m_.bodies[chunks_[c].body].waveSpeed = std::max(m_.bodies[chunks_[c].body].waveSpeed, chunkWaveSpeed_[c]);
     for (const Body& b : m_.bodies)
         for (std::size_t i = b.begin; i < b.end; ++i) p.soundSpeed[i] = b.waveSpeed;
-    stressPower_.assign(p.real, 0.0);
     rebuild();
     nextTimeStep();
     for (std::size_t i = 0; i < p.real; ++i) energies_.kinetic += 0.5 * p.mass[i] * p.v[i].squaredNorm();
@@ -96,7 +112,7 @@ void SphSolver::rebuild()
         const auto order = cellOrder(std::span<const Vec3>(p.x.data() + b.begin, b.end - b.begin), cutoff);
         for (auto* v : {&p.x, &p.v, &p.x0, &p.a}) permute(*v, b.begin, order);
         for (auto* v : {&p.mass, &p.rho, &p.h, &p.soundSpeed, &p.rho0, &p.spacing, &p.energy, &p.viscousHeat,
-                        &p.viscousPower, &p.densityDiffusion, &stressPower_})
+                        &p.viscousPower, &p.densityDiffusion})
             permute(*v, b.begin, order);
         permute(p.stress, b.begin, order);
         permute(p.artificialStress, b.begin, order);
@@ -165,19 +181,25 @@ void SphSolver::updateMaterials()
     parallelFor(chunks_.size(), [&](std::size_t c) {
         const Chunk& k = chunks_[c];
         Body& b = m_.bodies[k.body];
-        for (std::size_t i = k.begin; i < k.end; ++i) {
+        const std::size_t n = k.end - k.begin;
+        // Per particle of the chunk: the new density and sigma : D at the start of the update.
+        std::array<double, chunkSize> rhoNew, powerBefore;
+        for (std::size_t q = 0; q < n; ++q) {
+            const std::size_t i = k.begin + q;
             const Mat3 Ldt = dt * p.L[i];
-            stressPower_[i] = contract(p.stress[i], 0.5 * (p.L[i] + p.L[i].transpose()));
-            const double rhoNew = p.rho[i] * std::exp(-Ldt.trace()) + dt * p.densityDiffusion[i];
+            powerBefore[q] = contract(p.stress[i], 0.5 * (p.L[i] + p.L[i].transpose()));
+            rhoNew[q] = p.rho[i] * std::exp(-Ldt.trace()) + dt * p.densityDiffusion[i];
             // Cayley form of exp(L dt): second order, and invertible for any step.
             Mat3 F = (I - 0.5 * Ldt).inverse() * (I + 0.5 * Ldt) * p.F[i];
             const double J = F.determinant();
-            if (!(J > 0.0) || !(rhoNew > 0.0) || !std::isfinite(rhoNew))
+            if (!(J > 0.0) || !(rhoNew[q] > 0.0) || !std::isfinite(rhoNew[q]))
                 throw NumericalError("SPH: particle " + std::to_string(p.id[i]) + " of body '" + b.name +
                                      "' inverted or its density is not finite (det F = " + formatNumber(J) + ")");
-            p.F[i] = std::cbrt(p.rho0[i] / rhoNew / J) * F;  // det F = rho0/rho exactly
+            // det F = rho0/rho exactly. F was rescaled last step and exp(-tr L dt) and det cay(L dt)
+            // agree to third order in L dt, so the factor is 1 to round-off in a normal step.
+            const double a = p.rho0[i] / rhoNew[q] / J;
+            p.F[i] = (std::abs(a - 1.0) < 0.1 ? cubeRootNear(a, 1.0) : std::cbrt(a)) * F;
         }
-        const std::size_t n = k.end - k.begin;
         const MaterialBatch batch{dt,
                                   {p.F.data() + k.begin, n},
                                   {p.L.data() + k.begin, n},
@@ -185,13 +207,12 @@ void SphSolver::updateMaterials()
                                   {b.history.data() + (k.begin - b.begin) * b.historySize, n * b.historySize}};
         b.material->updateStress(batch);
         chunkWaveSpeed_[c] = b.material->waveSpeed(batch);
-        for (std::size_t i = k.begin; i < k.end; ++i) {
-            const double rhoNew = p.rho[i] * std::exp(-dt * p.L[i].trace()) + dt * p.densityDiffusion[i];
+        adaptSmoothingLengths(p.h.data() + k.begin, p.spacing.data() + k.begin, p.rho0.data() + k.begin, rhoNew.data(), n, s);
+        for (std::size_t q = 0; q < n; ++q) {
+            const std::size_t i = k.begin + q;
             const double power = contract(p.stress[i], 0.5 * (p.L[i] + p.L[i].transpose()));
-            p.energy[i] += dt * (stressPower_[i] + power) / (p.rho[i] + rhoNew);
-            p.rho[i] = rhoNew;
-            p.h[i] = std::clamp(s.cslh * p.spacing[i] * std::cbrt(p.rho0[i] / rhoNew), s.hmin * p.spacing[i],
-                                s.hmax * p.spacing[i]);
+            p.energy[i] += dt * (powerBefore[q] + power) / (p.rho[i] + rhoNew[q]);
+            p.rho[i] = rhoNew[q];
             if (s.artificialStress) {
                 // R = -eps sum over tensile principal stresses sigma_a n_a (x) n_a, over rho^2.
                 Mat3 t;
@@ -200,7 +221,7 @@ void SphSolver::updateMaterials()
                 Eigen::SelfAdjointEigenSolver<Mat3> es;
                 es.computeDirect(t);
                 const Eigen::Vector3d tensile = es.eigenvalues().cwiseMax(0.0);
-                const Mat3 R = -s.artificialStressEpsilon / (rhoNew * rhoNew) * es.eigenvectors() *
+                const Mat3 R = -s.artificialStressEpsilon / (rhoNew[q] * rhoNew[q]) * es.eigenvectors() *
                                tensile.asDiagonal() * es.eigenvectors().transpose();
                 p.artificialStress[i] << R(0, 0), R(1, 1), R(2, 2), R(0, 1), R(1, 2), R(2, 0);
             }
@@ -209,8 +230,11 @@ void SphSolver::updateMaterials()
     for (Body& b : m_.bodies) b.waveSpeed = 0.0;
     for (std::size_t c = 0; c < chunks_.size(); ++c)
         m_.bodies[chunks_[c].body].waveSpeed = std::max(m_.bodies[chunks_[c].body].waveSpeed, chunkWaveSpeed_[c]);
-    for (const Body& b : m_.bodies)
-        for (std::size_t i = b.begin; i < b.end; ++i) p.soundSpeed[i] = b.waveSpeed;
+    for (const Body& b : m_.bodies) {
+        const double c = b.waveSpeed;
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = b.begin; i < b.end; ++i) p.soundSpeed[i] = c;
+    }
 }
 
 void SphSolver::nextTimeStep()
@@ -236,30 +260,26 @@ void SphSolver::step()
     const SphSettings& s = m_.settings;
     forces();
     const Vec3 g = s.gravityRamp > 0.0 ? std::min(1.0, time_ / s.gravityRamp) * s.gravity : s.gravity;
-    for (std::size_t i = 0; i < p.real; ++i) p.a[i] += g;
     const double contactPower = applyContacts(m_.surfaces, p, time_);
 
     // Velocities: central difference, mass-weighted damping implicit in v (stable for any alpha dt).
     const double dtMid = steps_ == 0 ? 0.5 * dt_ : 0.5 * (dtPrevious_ + dt_);
     const double alpha = time_ < s.dampingUntil ? s.dampingAlpha : 0.0;
-    vOld_.assign(p.v.begin(), p.v.begin() + std::ptrdiff_t(p.real));
     const double keep = 1.0 - 0.5 * alpha * dtMid, scale = 1.0 / (1.0 + 0.5 * alpha * dtMid);
-    // Velocities and positions in one parallel loop: one barrier less per step, which counts
-    // when a core is shared with other work (a late thread holds every barrier).
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < p.real; ++i) {
-        p.v[i] = (keep * p.v[i] + dtMid * p.a[i]) * scale;
+    // Velocities, positions and the powers of damping and gravity at the mid-step velocity in
+    // one parallel loop: one barrier less per step, which counts when a core is shared with
+    // other work (a late thread holds every barrier).
+    const auto power = orderedSum<2>(p.real, [&](std::size_t i) {
+        const Vec3 vOld = p.v[i];
+        p.a[i] += g;
+        p.v[i] = (keep * vOld + dtMid * p.a[i]) * scale;
         p.viscousHeat[i] += dtMid * p.viscousPower[i];
         p.x[i] += dt_ * p.v[i];
-    }
-    double dampingPower = 0.0, gravityPower = 0.0;
-    for (std::size_t i = 0; i < p.real; ++i) {
-        const Vec3 vAvg = 0.5 * (vOld_[i] + p.v[i]);
-        dampingPower += alpha * p.mass[i] * vAvg.squaredNorm();
-        gravityPower += p.mass[i] * g.dot(vAvg);
-    }
-    energies_.damping += dampingPower * dtMid;
-    energies_.external += (gravityPower + contactPower) * dtMid;
+        const Vec3 vAvg = 0.5 * (vOld + p.v[i]);
+        return std::array<double, 2>{alpha * p.mass[i] * vAvg.squaredNorm(), p.mass[i] * g.dot(vAvg)};
+    });
+    energies_.damping += power[0] * dtMid;
+    energies_.external += (power[1] + contactPower) * dtMid;
 
     reflectCrossings(p, m_.symmetry);
     // Rigid bodies: the free components take the particles' reaction at t_n (c.force) with the
@@ -277,12 +297,10 @@ void SphSolver::step()
     stats_.particleSteps += double(p.real);
     dtPrevious_ = dt_;
     nextTimeStep();
-    energies_.kinetic = energies_.internal = energies_.viscous = 0.0;
-    for (std::size_t i = 0; i < p.real; ++i) {
-        energies_.kinetic += 0.5 * p.mass[i] * p.v[i].squaredNorm();
-        energies_.internal += p.mass[i] * p.energy[i];
-        energies_.viscous += p.mass[i] * p.viscousHeat[i];
-    }
+    const auto e = orderedSum<3>(p.real, [&](std::size_t i) {
+        return std::array<double, 3>{0.5 * p.mass[i] * p.v[i].squaredNorm(), p.mass[i] * p.energy[i], p.mass[i] * p.viscousHeat[i]};
+    });
+    energies_.kinetic = e[0], energies_.internal = e[1], energies_.viscous = e[2];
 }
 
 }  // namespace tyrelab::sph

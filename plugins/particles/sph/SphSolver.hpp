@@ -9,8 +9,8 @@
 //   sigma_n+1 = material update on batches of particles (L, dt, F), H from rho
 //   dt        = cfl min H / (c + |v|)
 // The two pair passes visit each pair once (half lists, PairPasses.hpp) with OpenMP and sum
-// per thread in a fixed order; sums over particles are serial. Two runs on the same number of
-// threads are identical; other thread counts differ by rounding.
+// per thread in a fixed order, and so do the sums over particles (OrderedSum.hpp). Two runs on
+// the same number of threads are identical; other thread counts differ by rounding.
 #include "NeighbourList.hpp"
 #include "PairRecords.hpp"
 #include "PairSchedule.hpp"
@@ -59,8 +59,6 @@ private:
     long long steps_ = 0;
     SphEnergies energies_;
     SphStatistics stats_;
-    std::vector<Vec3> vOld_;
-    std::vector<double> stressPower_;  // sigma : D at the start of the material update
     struct Chunk {
         std::size_t body, begin, end;
     };
