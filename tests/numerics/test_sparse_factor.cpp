@@ -194,9 +194,11 @@ TEST_CASE("an indefinite matrix with a zero pivot is singular for the LDLT witho
         CHECK(std::string(e.what()).find("singular matrix at column") != std::string::npos);
         CHECK(e.column() <= 1);
     }
+    CHECK(factor.statistics().factorisations == 1);  // the failed attempt is counted
     // Shifted by 1/2 on the diagonal it factorises: eigenvalues -1/2, 3/2, 3/2.
     const std::vector<Eigen::Triplet<double>> shifted{{0, 0, 0.5}, {0, 1, 1.0}, {1, 1, 0.5}, {2, 2, 1.5}};
     factor.factorise(SparseSymmetric::fromTriplets(3, shifted));
+    CHECK(factor.statistics().factorisations == 2);
     CHECK(factor.inertia().negative == 1);
     CHECK(factor.inertia().positive == 2);
     CHECK(factor.solve(Eigen::Vector3d(1.5, 1.5, 1.5)).isApprox(Eigen::Vector3d(1.0, 1.0, 1.0), 1e-12));
@@ -248,4 +250,5 @@ TEST_CASE("LU solves a random unsymmetric system as dense LU does, and refuses a
     const std::vector<Eigen::Triplet<double>> singular{{0, 0, 1.0}, {1, 0, 1.0}, {0, 1, 2.0}, {1, 1, 2.0}, {2, 2, 1.0}};
     UnsymmetricFactor bad;
     CHECK_THROWS_AS(bad.factorise(SparseUnsymmetric::fromTriplets(3, singular)), NumericalError);
+    CHECK(bad.statistics().factorisations == 1);
 }

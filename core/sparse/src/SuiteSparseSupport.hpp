@@ -1,18 +1,26 @@
 #pragma once
 // Internal: what the SuiteSparse back ends of SymmetricFactor (CHOLMOD) and UnsymmetricFactor
 // (UMFPACK) share (docs/solvers.md, "Back ends"): a pattern's compressed columns with the
-// 64-bit indices of their int64 interfaces (cholmod_l_*, umfpack_dl_*), and the lifetime of
-// CHOLMOD's common block and factors.
+// 64-bit indices of their int64 interfaces (cholmod_l_*, umfpack_dl_*), the lifetime of
+// CHOLMOD's common block and factors, and the clock of their statistics.
 #include "tyrelab/numerics/sparse/SparsityPattern.hpp"
 
 #include <cholmod.h>
 
+#include <chrono>
 #include <memory>
 #include <span>
 #include <string>
 #include <vector>
 
 namespace tyrelab::numerics::detail {
+
+using Clock = std::chrono::steady_clock;
+
+inline double secondsSince(Clock::time_point start)
+{
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
 
 // Column starts and row indices of a pattern as SuiteSparse_long, copied once per pattern;
 // the values are never copied (the back ends read the matrix's own value array).

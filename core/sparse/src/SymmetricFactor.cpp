@@ -6,7 +6,6 @@
 #include "tyrelab/Format.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -20,15 +19,12 @@ FactorisationError::FactorisationError(const std::string& message, int column, i
 
 FactorisationError::~FactorisationError() = default;
 
+using detail::Clock;
+using detail::secondsSince;
+
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using Long = SuiteSparse_long;
-
-double secondsSince(Clock::time_point start)
-{
-    return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 std::string orderingName(int ordering)
 {
@@ -288,13 +284,16 @@ void SymmetricFactor::factorise(const SparseSymmetric& a)
     const auto start = Clock::now();
     f.current = Impl::Factor::None;
     const Eigen::VectorXd diagonal = a.diagonal();
-    if (options_.require_positive_definite || !options_.expect_indefinite) {
-        if (f.factoriseLlt(a, diagonal, options_)) {
+    try {
+        if ((options_.require_positive_definite || !options_.expect_indefinite) && f.factoriseLlt(a, diagonal, options_)) {
             f.finish(start);
             return;
         }
+        f.factoriseLdlt(a, diagonal, options_);
+    } catch (...) {
+        f.finish(start);  // a failed attempt costs as much as any other
+        throw;
     }
-    f.factoriseLdlt(a, diagonal, options_);
     f.finish(start);
 }
 

@@ -7,21 +7,12 @@
 #include <umfpack.h>
 
 #include <array>
-#include <chrono>
 #include <string>
 
 namespace tyrelab::numerics {
 
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point start)
-{
-    return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-}  // namespace
+using detail::Clock;
+using detail::secondsSince;
 
 // UMFPACK's multifrontal LU (dense BLAS-3 fronts) rather than KLU: on FE tangents it factorises
 // 3–13× faster (docs/solvers.md, "Back ends"); KLU is made for the nearly block-triangular

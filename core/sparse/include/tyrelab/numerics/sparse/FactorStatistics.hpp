@@ -6,7 +6,7 @@
 namespace tyrelab::numerics {
 
 struct FactorStatistics {
-    std::string method;                 // back end and ordering, e.g. "Eigen simplicial LDLT, AMD"
+    std::string method;                 // back end and ordering, e.g. "CHOLMOD supernodal LLT, METIS"
     int size = 0;                       // n
     std::int64_t matrix_nonzeros = 0;   // stored entries of A
     std::int64_t factor_nonzeros = 0;   // stored entries of the factors (L, or L and U)
@@ -14,7 +14,7 @@ struct FactorStatistics {
     double analyse_seconds = 0.0;       // last symbolic analysis
     double factorise_seconds = 0.0;     // last numeric factorisation
     int analyses = 0;
-    int factorisations = 0;
+    int factorisations = 0;             // attempted, the failed ones too (a singular matrix)
 };
 
 }  // namespace tyrelab::numerics
