@@ -351,35 +351,47 @@ TEST_CASE("wave speed: the fastest plane wave over all directions, from closed f
                 CHECK(waveSpeedAt(*m, F) >= wave);
         }
     }
-    SUBCASE("deformed: never below the fastest wave of the current state, over sampled directions")
+    SUBCASE("deformed: never below the fastest wave of the current state, over sampled directions; close above it at ply strains")
     {
-        for (const json& cfg : {with(orthotropic(), skewAxes), with(carcassPly(), {{"cord_angle_deg", 22}})}) {
-            CAPTURE(cfg.dump());
-            const auto m = lab().make(cfg);
-            std::mt19937 gen(17);
-            std::normal_distribution<double> g;
-            for (const Mat3& F : sampleF(8, 13, 0.3)) {
-                const double J = F.determinant();
-                const Mat6 Jc = J * tangentAt(*m, F);
-                const Mat3 tau = J * cauchy(*m, F);
-                double fastest = 0;
-                for (int k = 0; k < 2000; ++k) {
-                    const Vec3 n = Vec3(g(gen), g(gen), g(gen)).normalized();
-                    // rho0 v^2 for polarisation m: (m (x) n) : J c : (m (x) n) + tau_nn, the largest over m.
-                    Mat3 A = Mat3::Zero();
-                    for (int i = 0; i < 3; ++i)
-                        for (int k2 = 0; k2 < 3; ++k2) {
-                            Mat3 Mi = Mat3::Zero(), Mk = Mat3::Zero();
-                            Mi.row(i) = n.transpose();
-                            Mk.row(k2) = n.transpose();
-                            A(i, k2) = engineering(0.5 * (Mi + Mi.transpose()))
-                                           .dot(Jc * engineering(0.5 * (Mk + Mk.transpose())));
-                        }
-                    const Eigen::SelfAdjointEigenSolver<Mat3> e(A + n.dot(tau * n) * Mat3::Identity());
-                    fastest = std::max(fastest, e.eigenvalues()[2]);
+        // The speed is the fastest modulus scaled by the largest stretch plus the largest stress,
+        // both largest eigenvalues taken as upper bounds (OrthotropicElastic.cpp): never low, and
+        // conservative at large strains (measured up to 5.2x at the 30 % strains sampled here, 4.7x
+        // with the exact eigenvalues); at strains of 1 %, 1.051 (1.046 with the exact eigenvalues).
+        for (const double amplitude : {0.3, 0.01}) {
+            CAPTURE(amplitude);
+            double worst = 0.0;
+            for (const json& cfg : {with(orthotropic(), skewAxes), with(carcassPly(), {{"cord_angle_deg", 22}})}) {
+                CAPTURE(cfg.dump());
+                const auto m = lab().make(cfg);
+                std::mt19937 gen(17);
+                std::normal_distribution<double> g;
+                for (const Mat3& F : sampleF(8, 13, amplitude)) {
+                    const double J = F.determinant();
+                    const Mat6 Jc = J * tangentAt(*m, F);
+                    const Mat3 tau = J * cauchy(*m, F);
+                    double fastest = 0;
+                    for (int k = 0; k < 2000; ++k) {
+                        const Vec3 n = Vec3(g(gen), g(gen), g(gen)).normalized();
+                        // rho0 v^2 for polarisation m: (m (x) n) : J c : (m (x) n) + tau_nn, the largest over m.
+                        Mat3 A = Mat3::Zero();
+                        for (int i = 0; i < 3; ++i)
+                            for (int k2 = 0; k2 < 3; ++k2) {
+                                Mat3 Mi = Mat3::Zero(), Mk = Mat3::Zero();
+                                Mi.row(i) = n.transpose();
+                                Mk.row(k2) = n.transpose();
+                                A(i, k2) = engineering(0.5 * (Mi + Mi.transpose()))
+                                               .dot(Jc * engineering(0.5 * (Mk + Mk.transpose())));
+                            }
+                        const Eigen::SelfAdjointEigenSolver<Mat3> e(A + n.dot(tau * n) * Mat3::Identity());
+                        fastest = std::max(fastest, e.eigenvalues()[2]);
+                    }
+                    const double ratio = waveSpeedAt(*m, F) / std::sqrt(fastest / m->density());
+                    CHECK(ratio >= 1.0);
+                    worst = std::max(worst, ratio);
                 }
-                CHECK(waveSpeedAt(*m, F) >= std::sqrt(fastest / m->density()));
             }
+            MESSAGE("wave speed over the sampled fastest, worst: " << worst);
+            CHECK(worst < (amplitude > 0.1 ? 6.0 : 1.06));
         }
     }
 }

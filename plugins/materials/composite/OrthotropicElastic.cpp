@@ -4,7 +4,6 @@
 #include "FastestWave.hpp"
 #include "MaterialAxes.hpp"
 
-#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
@@ -48,11 +47,15 @@ Mat6 pushForward(const Mat3& G)
     return T;
 }
 
-double largestEigenvalue(const Mat3& symmetric)
+// An upper bound of the largest eigenvalue of a symmetric 3 x 3 matrix: I1/3 plus that of its
+// deviator, at most sqrt(2/3) |dev S| (equality when two eigenvalues are equal; for a pure shear
+// deviator 15 % above its largest eigenvalue). For the time step: the wave speed never comes out
+// low, and the bound costs a few products, where Eigen's closed form (atan2, cos) was 17 % of a
+// layered shell's cycle and Newton's method crawls to the triple root of C = I (docs/shell.md).
+double largestEigenvalueBound(const Mat3& S)
 {
-    Eigen::SelfAdjointEigenSolver<Mat3> e;
-    e.computeDirect(symmetric, Eigen::EigenvaluesOnly);
-    return e.eigenvalues()[2];
+    const double mean = S.trace() / 3.0;
+    return mean + std::sqrt(2.0 / 3.0) * (S - mean * Mat3::Identity()).norm();
 }
 
 // The constants and density from the node: the nine constants and "density", or
@@ -154,9 +157,9 @@ double OrthotropicElastic::waveSpeed(const MaterialBatch& b) const
         materials::checkedJacobian(b.F[i], i, name);
         const Mat3 G = b.F[i] * axes_;
         const Mat3 C = G.transpose() * G;
-        const double stretch = largestEigenvalue(C);
+        const double stretch = largestEigenvalueBound(C);
         modulus =
-            std::max(modulus, stretch * (stretch * fastestModulus_ + std::max(largestEigenvalue(secondPiola(C)), 0.0)));
+            std::max(modulus, stretch * (stretch * fastestModulus_ + std::max(largestEigenvalueBound(secondPiola(C)), 0.0)));
     }
     return std::sqrt(modulus / density());
 }
