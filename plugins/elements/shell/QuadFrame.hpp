@@ -62,15 +62,17 @@ struct QuadFrame {
         return true;
     }
 
-    // Longest side (of the projection) [m].
+    // Longest side (of the projection) [m]. One square root of the largest square (std::hypot,
+    // guarding against overflow that element sizes never reach, was 2.5 % of a shell's cycle).
     double longestSide() const
     {
-        double l = 0.0;
+        double l2 = 0.0;
         for (int a = 0; a < 4; ++a) {
             const int b = (a + 1) % 4;
-            l = std::max(l, std::hypot(x[b] - x[a], y[b] - y[a]));
+            const double dx = x[b] - x[a], dy = y[b] - y[a];
+            l2 = std::max(l2, dx * dx + dy * dy);
         }
-        return l;
+        return std::sqrt(l2);
     }
 
     // Largest warping height over sqrt(area): 0 for a flat element.
