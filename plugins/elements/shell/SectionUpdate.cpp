@@ -1,5 +1,7 @@
 #include "SectionUpdate.hpp"
 
+#include "tyrelab/Cayley.hpp"
+
 #include <Eigen/LU>
 
 #include <algorithm>
@@ -39,11 +41,10 @@ Scratch& scratch()
     return s;
 }
 
-// F <- (I - h d)^-1 (I + h d) F0, h = dt / 2.
+// F <- cay(h d) F0, h = dt / 2.
 Mat3 advance(const Mat3& d, double h, const Mat3& F0)
 {
-    const Mat3 I = Mat3::Identity();
-    return (I - h * d).inverse() * (I + h * d) * F0;
+    return cayley(h * d) * F0;
 }
 
 }  // namespace

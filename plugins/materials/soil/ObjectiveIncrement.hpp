@@ -7,6 +7,8 @@
 // rotation rotates the stress exactly and keeps its invariants (docs/soil-materials.md).
 #include "Kinematics.hpp"
 
+#include "tyrelab/Cayley.hpp"
+
 namespace tyrelab::soil {
 
 using materials::tensorOf;
@@ -19,9 +21,7 @@ struct ObjectiveIncrement {
     ObjectiveIncrement(const Mat3& velocityGradient, double dt)
     {
         const Mat3 Ldt = dt * velocityGradient;
-        const Mat3 halfWdt = 0.25 * (Ldt - Ldt.transpose());
-        const Mat3 I = Mat3::Identity();
-        rotation = (I - halfWdt).inverse() * (I + halfWdt);
+        rotation = cayley(0.25 * (Ldt - Ldt.transpose()));
         strain = 0.5 * (Ldt + Ldt.transpose());
     }
 

@@ -1,5 +1,7 @@
 #include "IsotropicElastic.hpp"
 
+#include "tyrelab/Cayley.hpp"
+
 #include <Eigen/Eigenvalues>
 
 namespace tyrelab::materials {
@@ -45,7 +47,7 @@ void HypoelasticJaumann::updateStress(const MaterialBatch& b) const
         const Mat3 Ldt = b.dt * b.velocityGradient[i];
         const Mat3 Ddt = 0.5 * (Ldt + Ldt.transpose());
         const Mat3 halfWdt = 0.25 * (Ldt - Ldt.transpose());
-        const Mat3 Q = (I - halfWdt).inverse() * (I + halfWdt);
+        const Mat3 Q = cayley(halfWdt);
         const Mat3 halfIncrement = 0.5 * (lame_.lambda * Ddt.trace() * I + 2.0 * lame_.mu * Ddt);
         b.stress[i] = voigtOf(Q * (tensorOf(b.stress[i]) + halfIncrement) * Q.transpose() + halfIncrement);
     }

@@ -4,6 +4,7 @@
 #include "OrderedSum.hpp"
 #include "PairPasses.hpp"
 
+#include "tyrelab/Cayley.hpp"
 #include "tyrelab/Errors.hpp"
 #include "tyrelab/Format.hpp"
 
@@ -181,7 +182,6 @@ void SphSolver::updateMaterials()
     ParticleSet& p = m_.particles;
     const SphSettings& s = m_.settings;
     const double dt = dt_;
-    const Mat3 I = Mat3::Identity();
     parallelFor(chunks_.size(), [&](std::size_t c) {
         const Chunk& k = chunks_[c];
         Body& b = m_.bodies[k.body];
@@ -194,7 +194,7 @@ void SphSolver::updateMaterials()
             powerBefore[q] = contract(p.stress[i], 0.5 * (p.L[i] + p.L[i].transpose()));
             rhoNew[q] = p.rho[i] * std::exp(-Ldt.trace()) + dt * p.densityDiffusion[i];
             // Cayley form of exp(L dt): second order, and invertible for any step.
-            Mat3 F = (I - 0.5 * Ldt).inverse() * (I + 0.5 * Ldt) * p.F[i];
+            Mat3 F = cayley(0.5 * Ldt) * p.F[i];
             const double J = F.determinant();
             if (!(J > 0.0) || !(rhoNew[q] > 0.0) || !std::isfinite(rhoNew[q]))
                 throw NumericalError("SPH: particle " + std::to_string(p.id[i]) + " of body '" + b.name +
