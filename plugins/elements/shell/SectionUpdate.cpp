@@ -18,7 +18,7 @@ struct Scratch {
     std::vector<Vec6> stress, saved;
     std::vector<double> history, savedHistory;
     std::vector<std::size_t> stressIndex, dataIndex, historyIndex;
-    std::vector<double> row2, c33;
+    std::vector<double> perDtC33;  // 1 / (dt C33) of each point, for the plane-stress corrections
 
     void reserve(std::size_t points, std::size_t historyValues)
     {
@@ -26,7 +26,7 @@ struct Scratch {
             for (auto* v : {&F, &L}) v->resize(points);
             for (auto* v : {&stress, &saved}) v->resize(points);
             for (auto* v : {&stressIndex, &dataIndex, &historyIndex}) v->resize(points);
-            c33.resize(points);
+            perDtC33.resize(points);
         }
         if (history.size() < historyValues) {
             history.resize(historyValues);
@@ -79,6 +79,9 @@ void updateSection(const fe::BlockStep& step, const SectionLayout& layout, std::
         std::size_t i = 0;
         for (int t : groups[g].points) {
             const ThicknessPoint& pt = section.point(t);
+            const Vec6& row = s.thicknessRow[static_cast<std::size_t>(t)];
+            // Plane stress: d33 = -(row . d + sigma33 / dt) / C33, the divisions taken once per point of the section.
+            const double perC33 = 1.0 / row[2], perDtC33 = dt > 0.0 ? perC33 / dt : 0.0;
             for (int c = 0; c < count; ++c) {
                 const std::size_t e = first + static_cast<std::size_t>(c);
                 double* data = step.state.elementData.data() + e * D;
@@ -95,20 +98,19 @@ void updateSection(const fe::BlockStep& step, const SectionLayout& layout, std::
                     d(0, 1) = d(1, 0) = cf * sf * (d22 - d11) + (cf * cf - sf * sf) * d12;
                     d(0, 2) = d(2, 0) = cf * d13 + sf * d23;
                     d(1, 2) = d(2, 1) = -sf * d13 + cf * d23;
-                    const Vec6& row = s.thicknessRow[static_cast<std::size_t>(t)];
                     const std::size_t si = e * P + q;
                     const Vec6& sigma = step.state.stress[si];
-                    d(2, 2) = dt > 0.0 ? -(row[0] * d(0, 0) + row[1] * d(1, 1) + 2.0 * (row[3] * d(0, 1) + row[4] * d(1, 2) +
-                                                                                     row[5] * d(2, 0)) +
-                                           sigma[2] / dt) /
-                                             row[2]
+                    d(2, 2) = dt > 0.0 ? -(row[0] * d(0, 0) + row[1] * d(1, 1) +
+                                           2.0 * (row[3] * d(0, 1) + row[4] * d(1, 2) + row[5] * d(2, 0))) *
+                                                 perC33 -
+                                             sigma[2] * perDtC33
                                        : 0.0;
                     w.stressIndex[i] = si;
                     w.dataIndex[i] = e * D + ShellFormulation::kHeader + 9 * q;
                     w.historyIndex[i] = (e * static_cast<std::size_t>(inPlane) + static_cast<std::size_t>(k)) *
                                             layout.historyColumn +
                                         layout.historyOffset[t];
-                    w.c33[i] = row[2];
+                    w.perDtC33[i] = perDtC33;
                     w.L[i] = d;
                     w.F[i] = advance(d, h, RowMap(data + ShellFormulation::kHeader + 9 * q));
                     w.stress[i] = sigma;
@@ -130,7 +132,7 @@ void updateSection(const fe::BlockStep& step, const SectionLayout& layout, std::
         material.updateStress(batch);
         for (int it = 0; it < iterations; ++it) {
             for (std::size_t j = 0; j < points; ++j) {
-                w.L[j](2, 2) -= w.stress[j][2] / (dt * w.c33[j]);
+                w.L[j](2, 2) -= w.stress[j][2] * w.perDtC33[j];
                 w.F[j] = advance(w.L[j], h, RowMap(step.state.elementData.data() + w.dataIndex[j]));
             }
             std::copy_n(w.saved.begin(), points, w.stress.begin());
