@@ -154,6 +154,8 @@ TEST_CASE("SPH constant-area shear box: Drucker-Prager residual strength over 10
                                json{"soil", "sph", "materials", "soil_materials"});
     REQUIRE_MESSAGE(r.code == 0, r.output);
     const auto s = r.summary();
+    CHECK(s["constant_area"] == true);
+    CHECK(s["shear_displacement"] == 0.1);
     REQUIRE(s["tests"].size() == 2);
     for (const auto& test : s["tests"])
         CHECK(test["residual_shear_stress"].get<double>() == doctest::Approx(dpStrength(test["normal_pressure"])).epsilon(0.10));

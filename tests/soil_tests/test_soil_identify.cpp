@@ -4,7 +4,10 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <fstream>
 #include <numbers>
+#include <sstream>
+#include <string>
 
 using namespace tyrelab::test;
 using nlohmann::json;
@@ -78,6 +81,9 @@ TEST_CASE("soil.identify from SPH tests, FE sinkage beside: all seven parameters
         CHECK(n < 1.2);
     }
     CHECK(std::filesystem::exists(r.dir / "identify_bekker_compare" / "curves.csv"));
+    std::ostringstream report;
+    report << std::ifstream(r.dir / "report.md").rdbuf();
+    CHECK(report.str().find("Box: method sph, soil.md's split box, travel 0.02 m") != std::string::npos);
 }
 
 TEST_CASE("soil.identify bad input: one radius, soil given twice, a second sinkage test with one radius, a key of the other method, bad identify_shear keys")

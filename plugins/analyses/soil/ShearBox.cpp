@@ -67,13 +67,15 @@ ShearBox::ShearBox(const ConfigNode& node, const Registry& registry) : method_(n
     const ConfigNode list = node["normal_pressures"];
     if (list.value().empty()) throw list.error("at least one normal pressure");
     area_ = size[0] * size[1];
+    constantArea_ = node.has("constant_area") && node.boolean("constant_area");
+    travel_ = node.number("shear_displacement");
     const SoilMaterial soil = resolveSoil(node, registry);
     const double f1 = layerFrequency(soil.constrainedModulus, soil.density, size[2]);
     duration_ = node.has("duration") ? node.number("duration") : node.number("periods") / f1;
     for (const auto& sigma : list.value()) {
-        const ShearBoxSetup setup{size[0], size[1], size[2], sigma.get<double>(), node.number("shear_displacement"),
+        const ShearBoxSetup setup{size[0], size[1], size[2], sigma.get<double>(), travel_,
                                   duration_, f1, node.number("damping_fraction"), node.integer("points"),
-                                  soil.density, soil.config, node.has("constant_area") && node.boolean("constant_area")};
+                                  soil.density, soil.config, constantArea_};
         ShearBoxModel model = method_ == "fe" ? feShearBox(setup, div) : sphShearBox(setup, spacing);
         tests_.push_back({setup.normalPressure,
                           EngineRun(node, registry, std::move(model.analysis), method_ == "fe" ? fePlugins(false) : sphPlugins()),
@@ -93,6 +95,8 @@ void ShearBox::run(RunContext& ctx)
     const auto csv = ctx.outputDir / "shear_box.csv";
     json& s = ctx.summary;
     s["method"] = method_;
+    s["constant_area"] = constantArea_;
+    s["shear_displacement"] = travel_;
     s["duration"] = duration_;
     s["tests"] = json::array();
     double worst = 0.0;

@@ -30,7 +30,8 @@ private:
         std::vector<std::string> fixedHalf;  // parts whose x forces sum to the shear force
     };
     std::string method_;
-    double area_, duration_;
+    bool constantArea_ = false;
+    double area_, duration_, travel_;
     std::vector<Test> tests_;
 };
 

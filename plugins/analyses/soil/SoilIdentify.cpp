@@ -218,7 +218,11 @@ void SoilIdentify::run(RunContext& ctx)
                << "): n = " << compared["n"] << ", k_c = " << compared["k_c"] << ", k_phi = " << compared["k_phi"]
                << "; r² = " << compared["r2"] << "; RMS misfit " << compared["fit_rms"]
                << " (identify_bekker_compare/, both methods' curves in pressure_sinkage_methods.png).\n\n";
-    report << "## Shear (shear box)\n\nStrength per curve: " << shear["strength"].get<std::string>()
+    const json box = json::parse(std::ifstream(shearDir / "summary.json"));
+    report << "## Shear (shear box)\n\nBox: method " << box["method"].get<std::string>() << ", "
+           << (box["constant_area"].get<bool>() ? "constant area (the lower half longer by the travel)" : "soil.md's split box")
+           << ", travel " << box["shear_displacement"] << " m; the shear force weighed on the fixed half.\n\n"
+           << "Strength per curve: " << shear["strength"].get<std::string>()
            << " (identify_shear/summary.json per_pressure: peak and residual of each curve).\n\nc = "
            << shear["c"] << " Pa, phi = " << shear["phi_deg"] << " deg, K0 = "
            << shear["K0"] << " m, K_slope = " << shear["K_slope"] << " m/Pa; RMS relative misfit of (B2): "
