@@ -66,9 +66,8 @@ void parallelFor(std::size_t n, Fn&& body)
 
 // H = CSLH s (rho0/rho)^(1/3) within HMIN s and HMAX s (docs/sph.md). The bounds are applied to
 // the density ratio, so the cube root, from the last step's H, is always of a value in range.
-void adaptSmoothingLengths(double* __restrict h, const double* __restrict spacing,
-                                              const double* __restrict rho0, const double* __restrict rho, std::size_t n,
-                                              const SphSettings& s)
+void adaptSmoothingLengths(double* __restrict h, const double* __restrict spacing, const double* __restrict rho0,
+                           const double* __restrict rho, std::size_t n, const SphSettings& s)
 {
     const double lo = s.hmin / s.cslh, hi = s.hmax / s.cslh, lo3 = lo * lo * lo, hi3 = hi * hi * hi;
 #pragma omp simd
@@ -98,10 +97,7 @@ SphSolver::SphSolver(SphModel& model) : m_(model)
                                   {b.history.data() + (k.begin - b.begin) * b.historySize, n * b.historySize}};
         chunkWaveSpeed_[c] = b.material->waveSpeed(batch);
     });
-    for (std::size_t c = 0; c < chunks_.size(); ++c)
-        m_.bodies[chunks_[c].body].waveSpeed = std::max(m_.bodies[chunks_[c].body].waveSpeed, chunkWaveSpeed_[c]);
-    for (const Body& b : m_.bodies)
-        for (std::size_t i = b.begin; i < b.end; ++i) p.soundSpeed[i] = b.waveSpeed;
+    spreadWaveSpeeds();
     rebuild();
     nextTimeStep();
     for (std::size_t i = 0; i < p.real; ++i) energies_.kinetic += 0.5 * p.mass[i] * p.v[i].squaredNorm();
@@ -231,9 +227,17 @@ void SphSolver::updateMaterials()
             }
         }
     });
+    spreadWaveSpeeds();
+}
+
+// Each body's wave speed, the largest of its chunks', given to all its particles (the time step
+// and the viscosity read it per particle).
+void SphSolver::spreadWaveSpeeds()
+{
     for (Body& b : m_.bodies) b.waveSpeed = 0.0;
     for (std::size_t c = 0; c < chunks_.size(); ++c)
         m_.bodies[chunks_[c].body].waveSpeed = std::max(m_.bodies[chunks_[c].body].waveSpeed, chunkWaveSpeed_[c]);
+    ParticleSet& p = m_.particles;
     for (const Body& b : m_.bodies) {
         const double c = b.waveSpeed;
 #pragma omp parallel for schedule(static)

@@ -49,6 +49,7 @@ private:
     void rates();
     void compactLists(PairPoints at);
     void updateMaterials();
+    void spreadWaveSpeeds();
     void nextTimeStep();
 
     SphModel& m_;
