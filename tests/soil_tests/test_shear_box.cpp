@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -24,6 +25,17 @@ double dpStrength(double sigma)
     const double eta = 6.0 * std::sin(phi) / (std::sqrt(3.0) * (3.0 - std::sin(phi)));
     const double xi = 6.0 * std::cos(phi) / (std::sqrt(3.0) * (3.0 - std::sin(phi)));
     return eta * sigma + xi * 10e3;
+}
+
+// The x force on a set of rigid parts, row by row of an SPH history ("<part>.fx[N]" summed).
+std::vector<double> xForce(const tyrelab::CsvTable& history, std::initializer_list<const char*> parts)
+{
+    std::vector<double> sum(history.numbers("time[s]").size(), 0.0);
+    for (const char* part : parts) {
+        const auto f = history.numbers(std::string(part) + ".fx[N]");
+        for (std::size_t i = 0; i < sum.size(); ++i) sum[i] += f[i];
+    }
+    return sum;
 }
 
 }  // namespace
@@ -91,15 +103,8 @@ TEST_CASE("SPH shear box: Drucker-Prager peak and steady flow against eta sigma 
     const auto history = tyrelab::CsvTable::read(r.dir / "sph_p200kPa" / "history.csv");
     const auto t = history.numbers("time[s]"), fz = history.numbers("top_plate.fz[N]");
     const double duration = s["duration"], force = 200e3 * 0.4 * 0.2;
-    std::vector<double> lower(t.size(), 0.0), upper(t.size(), 0.0);
-    for (const char* part : {"lower_xmin", "lower_xmax", "zmin"}) {
-        const auto f = history.numbers(std::string(part) + ".fx[N]");
-        for (std::size_t i = 0; i < t.size(); ++i) lower[i] += f[i];
-    }
-    for (const char* part : {"upper_xmin", "upper_xmax", "top_plate"}) {
-        const auto f = history.numbers(std::string(part) + ".fx[N]");
-        for (std::size_t i = 0; i < t.size(); ++i) upper[i] += f[i];
-    }
+    const auto lower = xForce(history, {"lower_xmin", "lower_xmax", "zmin"});
+    const auto upper = xForce(history, {"upper_xmin", "upper_xmax", "top_plate"});
     std::size_t worst = 0;
     for (std::size_t i = 0; i < t.size(); ++i) {
         // Over the end of the consolidation ramp the particles carry the free plate's applied
@@ -170,11 +175,8 @@ TEST_CASE("SPH constant-area shear box: Drucker-Prager residual strength over 10
         const auto history = tyrelab::CsvTable::read(r.dir / run / "history.csv");
         CHECK(history.numbers("soil_lower.x_min[m]").front() == doctest::Approx(-0.1 + 0.01));
         const auto t = history.numbers("time[s]");
-        std::vector<double> excess(t.size(), 0.0);
-        for (const char* part : {"lower_xmin", "lower_xmax", "zmin", "upper_xmin", "upper_xmax", "top_plate", "flange_xmin", "flange_xmax"}) {
-            const auto f = history.numbers(std::string(part) + ".fx[N]");
-            for (std::size_t i = 0; i < t.size(); ++i) excess[i] += f[i];
-        }
+        const auto excess =
+            xForce(history, {"lower_xmin", "lower_xmax", "zmin", "upper_xmin", "upper_xmax", "top_plate", "flange_xmin", "flange_xmax"});
         double impulse = 0.0;
         for (std::size_t i = 1; i < t.size(); ++i)
             if (t[i - 1] >= duration * (1.0 - 1e-9)) impulse += 0.5 * (excess[i] + excess[i - 1]) * (t[i] - t[i - 1]);
