@@ -78,8 +78,8 @@ ShearBox::ShearBox(const ConfigNode& node, const Registry& registry) : method_(n
                                   soil.density, soil.config, constantArea_};
         ShearBoxModel model = method_ == "fe" ? feShearBox(setup, div) : sphShearBox(setup, spacing);
         tests_.push_back({setup.normalPressure,
-                          EngineRun(node, registry, std::move(model.analysis), method_ == "fe" ? fePlugins(false) : sphPlugins()),
-                          std::move(model.fixedHalf)});
+                          EngineRun(node, registry, std::move(model.analysis), method_ == "fe" ? fePlugins(false) : sphPlugins())});
+        fixedHalf_ = std::move(model.fixedHalf);
     }
 }
 
@@ -109,7 +109,7 @@ void ShearBox::run(RunContext& ctx)
             const CsvTable history = CsvTable::read(dir / "history.csv");
             const auto t = history.numbers("time[s]"), ux = history.numbers(frameTravel);
             std::vector<double> fx(t.size(), 0.0);
-            for (const auto& part : test.fixedHalf) {
+            for (const auto& part : fixedHalf_) {
                 const auto f = history.numbers(part + ".fx[N]");
                 for (std::size_t i = 0; i < t.size(); ++i) fx[i] += f[i];
             }

@@ -27,12 +27,12 @@ private:
     struct Test {
         double normalPressure;
         EngineRun engine;
-        std::vector<std::string> fixedHalf;  // parts whose x forces sum to the shear force
     };
     std::string method_;
     bool constantArea_ = false;
     double area_, duration_, travel_;
     std::vector<Test> tests_;
+    std::vector<std::string> fixedHalf_;  // parts whose x forces sum to the shear force (the same box for every pressure)
 };
 
 }  // namespace tyrelab::soiltest
