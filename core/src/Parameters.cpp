@@ -200,6 +200,11 @@ json ParamSet::validate(const ConfigNode& node) const
             out[s.name] = validateValue(s, node[s.name]);
         } else if (s.isRequired) {
             throw node.fail("missing required key '" + s.name + "' (" + s.expectation() + ": " + s.doc + ")");
+        } else if (s.defaultValue && s.fields && s.defaultValue->is_object()) {
+            // An absent object is its default object with its own fields' defaults filled in,
+            // as if the user had written it.
+            out[s.name] = s.fields->validate(ConfigNode(std::make_shared<const json>(*s.defaultValue),
+                                                        node.source() + ": the default of " + node.path() + "/" + s.name));
         } else if (s.defaultValue) {
             out[s.name] = *s.defaultValue;
         }

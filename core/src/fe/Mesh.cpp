@@ -2,6 +2,7 @@
 
 #include "tyrelab/Errors.hpp"
 
+#include <cmath>
 #include <unordered_set>
 
 namespace tyrelab::fe {
@@ -61,6 +62,25 @@ void Mesh::validate(const std::string& source) const
             if (f.face < 0 || f.face >= static_cast<std::int32_t>(cellFaces(blocks[f.block].topology).size()))
                 throw InputError(source + ": face set '" + name + "' holds a face the element does not have");
         }
+    std::vector<char> tied(nodeCount(), 0);
+    for (const auto& t : ties) {
+        if (t.node < 0 || t.node >= nodes) throw InputError(source + ": a tie holds a missing node");
+        if (tied[t.node]) throw InputError(source + ": node " + std::to_string(nodeIds[t.node]) + " is tied twice");
+        tied[t.node] = 1;
+    }
+    for (const auto& t : ties) {
+        const std::string who = source + ": the tie of node " + std::to_string(nodeIds[t.node]);
+        if (t.count < 1 || t.count > 4) throw InputError(who + " has no masters (1 to 4)");
+        double sum = 0.0;
+        for (int i = 0; i < t.count; ++i) {
+            const std::int32_t m = t.masters[i];
+            if (m < 0 || m >= nodes) throw InputError(who + " refers to a missing node");
+            if (tied[m]) throw InputError(who + ": its master " + std::to_string(nodeIds[m]) + " is tied itself");
+            if (!(t.weights[i] > 0.0)) throw InputError(who + ": weights must be positive");
+            sum += t.weights[i];
+        }
+        if (std::abs(sum - 1.0) > 1e-12) throw InputError(who + ": weights sum to " + std::to_string(sum) + ", not 1");
+    }
 }
 
 }  // namespace tyrelab::fe

@@ -4,4 +4,6 @@ namespace tyrelab::fe {
 
 MeshSource::~MeshSource() = default;
 
+json MeshSource::defaultModel() const { return json::object(); }
+
 }  // namespace tyrelab::fe

@@ -5,6 +5,7 @@
 // beside them for messages and output.
 #include "tyrelab/fe/CellTopology.hpp"
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <span>
@@ -40,6 +41,18 @@ struct FaceRef {
     std::int32_t face;  // local face index of cellFaces(topology)
 };
 
+// A node tied to others: its motion is the weighted sum of theirs, x = sum_i w_i x_i (a
+// multi-point constraint, LS-DYNA's *CONSTRAINED_..., Abaqus' *EQUATION). A refined mesh's
+// edge node in the middle of a coarse edge is tied to the edge's two ends at 1/2 each, which
+// closes the seam between a coarse and a refined region. Weights are positive and sum to 1;
+// a master is never itself tied.
+struct NodeTie {
+    std::int32_t node = -1;
+    std::array<std::int32_t, 4> masters{-1, -1, -1, -1};
+    std::array<double, 4> weights{};
+    int count = 0;  // masters used
+};
+
 class Mesh {
 public:
     std::vector<double> coordinates;  // reference coordinates, x y z per node
@@ -48,6 +61,7 @@ public:
     std::map<std::string, std::vector<std::int32_t>> nodeSets;
     std::map<std::string, std::vector<ElementRef>> elementSets;
     std::map<std::string, std::vector<FaceRef>> faceSets;
+    std::vector<NodeTie> ties;
 
     std::size_t nodeCount() const { return nodeIds.size(); }
     std::size_t elementCount() const;

@@ -1,0 +1,24 @@
+// Plugin "tyre": the parametric FE tyre (mesh source "tyre": comprehensive and simplified
+// models, rigid rim) and its rigid-road tests (docs/tyre.md).
+#include "TyreBuild.hpp"
+#include "TyreMeshSource.hpp"
+
+#include "tyrelab/PluginApi.hpp"
+
+namespace {
+
+void registerAll(tyrelab::Registrar& r)
+{
+    using namespace tyrelab::tyre;
+    r.add<TyreMeshSource>(tyrelab::ComponentKind::MeshSource, "tyre",
+                          "radial tyre from its size code and shape parameters: comprehensive (solid-shell matrix + "
+                          "cord shells) or simplified (layered composite shells) model, tread, bead fillers, rigid rim",
+                          TyreMeshSource::params());
+    r.add<TyreBuild>(tyrelab::ComponentKind::Analysis, "tyre.build",
+                     "generate a tyre and write it (tyre.vtu, model.json) with its counts, masses and mesh checks",
+                     TyreBuild::params());
+}
+
+}  // namespace
+
+TYRELAB_PLUGIN("tyre", "0.1.0", "parametric FE truck tyre and its rigid-road tests", registerAll)
