@@ -86,7 +86,7 @@ TyreContour::TyreContour(const TyreSize& size, const TyreShape& s)
     at[kRegions] = length_;
     at[kRegions - 1] = length_ - s.beadFillerHeight;
     const double side = (at[kRegions - 1] - at[6]) / 7.0;
-    if (!(side > 0.2 * s.beadFillerHeight))
+    if (!(side > 0.005))
         throw std::invalid_argument("shoulder_length and bead_filler_height leave no room for sidewall regions 2-8 "
                                     "(meridian " + std::to_string(length_) + " m)");
     for (int q = 7; q < kRegions - 1; ++q) at[q] = at[6] + side * (q - 6);

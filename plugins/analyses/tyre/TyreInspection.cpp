@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <map>
-#include <set>
 
 namespace tyrelab::tyre {
 
@@ -70,26 +69,27 @@ long long countFreeEdges(const fe::Mesh& mesh)
             const double w = t.masters[0] < t.masters[1] ? t.weights[1] : t.weights[0];
             tiedOn[edge(t.masters[0], t.masters[1])].emplace_back(w, t.node);
         }
-    std::set<Edge> closed;
+    // A seam glues the coarse edge to the chain of fine edges: each is matched by the other.
     for (auto& [coarse, chain] : tiedOn) {
         std::sort(chain.begin(), chain.end());
-        std::vector<std::int32_t> path{coarse.first};
-        for (const auto& [w, n] : chain) path.push_back(n);
-        path.push_back(coarse.second);
-        bool single = use.count(coarse) && use[coarse] == 1;
-        for (std::size_t k = 0; k + 1 < path.size(); ++k) {
-            const auto it = use.find(edge(path[k], path[k + 1]));
-            single = single && it != use.end() && it->second == 1;
+        std::vector<Edge> fine;
+        std::int32_t from = coarse.first;
+        for (const auto& [w, n] : chain) {
+            fine.push_back(edge(from, n));
+            from = n;
         }
-        if (!single) continue;
-        closed.insert(coarse);
-        for (std::size_t k = 0; k + 1 < path.size(); ++k) closed.insert(edge(path[k], path[k + 1]));
+        fine.push_back(edge(from, coarse.second));
+        bool complete = use.count(coarse) != 0;
+        for (const Edge& e : fine) complete = complete && use.count(e) != 0;
+        if (!complete) continue;
+        ++use[coarse];
+        for (const Edge& e : fine) ++use[e];
     }
     const auto& rim = mesh.nodeSets.at("rim");
     auto onRim = [&](std::int32_t n) { return std::binary_search(rim.begin(), rim.end(), n); };
     long long free = 0;
     for (const auto& [e, count] : use)
-        if (count == 1 && !closed.count(e) && !(onRim(e.first) && onRim(e.second))) ++free;
+        if (count == 1 && !(onRim(e.first) && onRim(e.second))) ++free;
     return free;
 }
 

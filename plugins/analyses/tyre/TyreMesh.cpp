@@ -161,8 +161,11 @@ fe::Mesh buildTyreMesh(const TyreSize& size, const TyreShape& s, const TyreConto
             b.addRing(Inner, i, p, 0.0);
         }
         if (refinedStation(i)) {
-            b.addRing(TreadCapBase, i, p, treadTop - s.treadDepth);
-            b.addRing(TreadTop, i, p, treadTop);
+            // Full over the crown, tapering to shoulder_tread over the shoulder.
+            const double baseOffset = full ? layer(i, true) : 0.0;
+            const double f = (i == kFirstRefined || i == kLastRefined) ? s.shoulderTread : 1.0;
+            b.addRing(TreadCapBase, i, p, baseOffset + f * (treadTop - s.treadDepth - baseOffset));
+            b.addRing(TreadTop, i, p, baseOffset + f * (treadTop - baseOffset));
         }
         if (i <= 1 || i >= kStations - 2) {
             const double baseOffset = full ? layer(i, true) : 0.0;

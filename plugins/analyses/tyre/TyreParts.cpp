@@ -165,8 +165,23 @@ json tyreParts(TyreModel model, const TyreShape& s, const json& m, const json& f
     bool crownCap = false;
     for (int region = 10; region <= kRegions; ++region) crownCap = crownCap || hasCap(s, region);
     for (const char* name : {"tread_base_1", "tread_base", "tread_cap_1", "tread_cap", "bead_filler_1", "bead_filler"})
-        if ((name != std::string("tread_cap_1") || shoulderCap) && (name != std::string("tread_cap") || crownCap))
-            parts.push_back(part(name, mooney(m[name]), f["solid"]));
+        if ((name != std::string("tread_cap_1") || shoulderCap) && (name != std::string("tread_cap") || crownCap)) {
+            json material = mooney(m[name]);
+            // The simplified model's tread base and fillers stand on the shell's mid-surface, so they
+            // overlap the outer half of the stack, whose mass the laminate already has: their density
+            // is scaled to the comprehensive model's thickness over theirs (same mass, same outer shape).
+            if (model == TyreModel::Simplified) {
+                const std::string n = name;
+                const double treadBaseTop = 0.5 * s.crownStack() + s.treadBase;
+                const double fillerTop = 0.5 * s.sidewallStack() + s.beadFillerThickness;
+                const double scale = n == "tread_base"     ? (treadBaseTop - s.crownBeltRubber) / treadBaseTop
+                                     : n == "tread_base_1" ? (treadBaseTop - s.sidewallRubber) / treadBaseTop
+                                     : n.rfind("bead_filler", 0) == 0 ? (fillerTop - s.sidewallRubber) / fillerTop
+                                                                      : 1.0;
+                material["density"] = material["density"].get<double>() * scale;
+            }
+            parts.push_back(part(name, material, f["solid"]));
+        }
     json rim = part("rim", elastic(m["rim"]), f["solid"]);
     rim["rigid"] = true;
     parts.push_back(rim);

@@ -35,15 +35,20 @@ ParamSet TyreShape::params()
     p.number("shoulder_length", "meridional length of the shoulder region 9 (default 0.12 x section width)")
         .inUnit("m")
         .positive();
-    p.number("tread_depth", "tread cap thickness, the groove depth").inUnit("m").positive().withDefault(0.015);
-    p.number("tread_base", "tread base thickness over the stack").inUnit("m").positive().withDefault(0.005);
+    p.number("tread_depth", "tread cap thickness, the groove depth").inUnit("m").positive().withDefault(0.022);
+    p.number("tread_base", "tread base thickness over the stack").inUnit("m").positive().withDefault(0.009);
+    p.number("shoulder_tread", "tread thickness where the shoulder (region 9) meets the sidewall, fraction of the "
+                               "full tread: the tread tapers over the shoulder")
+        .min(0.05)
+        .max(1.0)
+        .withDefault(0.35);
     p.add("grooves", ParamType::Array, "crown regions (9-14) whose tread cap is cut by a circumferential groove, on "
                                        "each side ([] for a slick tread)")
         .withDefault(json::array({11, 13}))
         .eachItem(ParamSpec::of("region", ParamType::Integer, "a region 9-14").min(9).max(14));
     p.number("groove_width", "meridional width of a groove").inUnit("m").positive().withDefault(0.012);
-    p.number("bead_filler_height", "meridional length of region 1, which the bead filler covers").inUnit("m").positive().withDefault(0.04);
-    p.number("bead_filler_thickness", "thickness of the bead filler over the carcass").inUnit("m").positive().withDefault(0.012);
+    p.number("bead_filler_height", "meridional length of region 1, which the bead filler covers").inUnit("m").positive().withDefault(0.045);
+    p.number("bead_filler_thickness", "thickness of the bead filler over the carcass").inUnit("m").positive().withDefault(0.03);
     p.number("sidewall_rubber", "thickness of each of the two carcass-rubber layers of the sidewall").inUnit("m").positive().withDefault(0.004);
     p.number("crown_carcass_rubber", "thickness of the carcass rubber under the belt").inUnit("m").positive().withDefault(0.004);
     p.number("crown_belt_rubber", "thickness of the belt rubber between the belt plies").inUnit("m").positive().withDefault(0.004);
@@ -75,6 +80,7 @@ TyreShape TyreShape::from(const ConfigNode& n, const TyreSize& size)
     s.shoulderLength = orDefault("shoulder_length", 0.12 * w);
     s.treadDepth = n.number("tread_depth");
     s.treadBase = n.number("tread_base");
+    s.shoulderTread = n.number("shoulder_tread");
     for (const auto& g : n["grooves"].value()) s.grooves.push_back(g.get<int>());
     std::sort(s.grooves.begin(), s.grooves.end());
     if (std::adjacent_find(s.grooves.begin(), s.grooves.end()) != s.grooves.end())

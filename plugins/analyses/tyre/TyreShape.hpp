@@ -25,6 +25,7 @@ struct TyreShape {
     double treadDepth = 0.0;        // tread cap thickness (the groove depth)
     double treadBase = 0.0;         // tread base thickness (composite model; the layered model's is thicker
                                     // by the stack's outer half, so that both have the same outer surface)
+    double shoulderTread = 0.0;     // tread thickness at the shoulder's outer end, fraction of the full tread
     std::vector<int> grooves;       // crown regions (9-14) whose cap is cut through, on each side
     double grooveWidth = 0.0;       // meridional width of a groove
     double beadFillerHeight = 0.0;  // meridional length of region 1, which carries the filler
