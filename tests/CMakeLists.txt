@@ -15,6 +15,7 @@ tyrelab_test_plugin(echo plugins/EchoPlugin.cpp)
 tyrelab_test_plugin(duplicate plugins/DuplicatePlugin.cpp)
 tyrelab_test_plugin(future_abi plugins/FutureAbiPlugin.cpp)
 tyrelab_test_plugin(rotary_spring plugins/RotarySpringPlugin.cpp)
+tyrelab_test_plugin(tied_bar plugins/TiedBarPlugin.cpp)
 
 # tyrelab_add_test(<name> SOURCES ... [LIBRARIES ...]): a doctest executable whose test
 # cases are registered one by one with CTest.
@@ -99,10 +100,11 @@ add_dependencies(test_elements tyrelab_solid_elements)
 tyrelab_add_test(test_explicit
   SOURCES explicit/test_explicit_engine.cpp explicit/test_steps.cpp explicit/test_rigid_bodies.cpp
           explicit/test_static_convergence.cpp
-          explicit/test_meshing.cpp explicit/test_rotations.cpp
+          explicit/test_meshing.cpp explicit/test_rotations.cpp explicit/test_node_ties.cpp
+          explicit/test_mesh_source_model.cpp
   LIBRARIES tyrelab_meshing_lib)
 add_dependencies(test_explicit tyrelab tyrelab_explicit tyrelab_meshing tyrelab_materials tyrelab_solid_elements
-                 tyrelab_rotary_spring)
+                 tyrelab_rotary_spring tyrelab_tied_bar)
 
 # Mesh import (plugin meshing): Gmsh MSH 4.1 files, hand-written and as Gmsh writes them
 # (tests/meshing/data), and a run on an imported bar against the same bar generated.
@@ -229,3 +231,8 @@ tyrelab_add_test(test_shell
 target_include_directories(test_shell PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/shell)
 add_dependencies(test_shell tyrelab tyrelab_explicit tyrelab_meshing tyrelab_materials tyrelab_composite
                  tyrelab_shell_elements tyrelab_contact)
+
+# The tyre generator and its tests (plugin tyre): size codes, mesh counts, a closed mesh, masses.
+tyrelab_add_test(test_tyre SOURCES tyre/test_tyre_generator.cpp LIBRARIES tyrelab_tyre_lib)
+add_dependencies(test_tyre tyrelab tyrelab_tyre tyrelab_materials tyrelab_composite tyrelab_solid_elements
+                 tyrelab_solid_shell tyrelab_shell_elements)

@@ -75,6 +75,7 @@ TyreContour::TyreContour(const TyreSize& size, const TyreShape& s)
     int grooved = 0;
     for (int region = 10; region <= 14; ++region)
         grooved += std::count(s.grooves.begin(), s.grooves.end(), region) ? 1 : 0;
+    if (grooved == 5) throw std::invalid_argument("grooves cut every crown region: no rib is left to carry the load");
     const double rib = (crownArc - grooved * s.grooveWidth) / (5 - grooved);
     if (!(rib > 0.25 * s.grooveWidth))
         throw std::invalid_argument("the grooves leave the crown ribs too narrow: fewer grooves or a smaller groove_width");

@@ -36,7 +36,7 @@ ParamSet TyreShape::params()
         .inUnit("m")
         .positive();
     p.number("tread_depth", "tread cap thickness, the groove depth").inUnit("m").positive().withDefault(0.022);
-    p.number("tread_base", "tread base thickness over the stack").inUnit("m").positive().withDefault(0.009);
+    p.number("tread_base", "tread base thickness over the stack").inUnit("m").positive().withDefault(0.011);
     p.number("shoulder_tread", "tread thickness where the shoulder (region 9) meets the sidewall, fraction of the "
                                "full tread: the tread tapers over the shoulder")
         .min(0.05)
@@ -48,7 +48,7 @@ ParamSet TyreShape::params()
         .eachItem(ParamSpec::of("region", ParamType::Integer, "a region 9-14").min(9).max(14));
     p.number("groove_width", "meridional width of a groove").inUnit("m").positive().withDefault(0.012);
     p.number("bead_filler_height", "meridional length of region 1, which the bead filler covers").inUnit("m").positive().withDefault(0.045);
-    p.number("bead_filler_thickness", "thickness of the bead filler over the carcass").inUnit("m").positive().withDefault(0.03);
+    p.number("bead_filler_thickness", "thickness of the bead filler over the carcass").inUnit("m").positive().withDefault(0.035);
     p.number("sidewall_rubber", "thickness of each of the two carcass-rubber layers of the sidewall").inUnit("m").positive().withDefault(0.004);
     p.number("crown_carcass_rubber", "thickness of the carcass rubber under the belt").inUnit("m").positive().withDefault(0.004);
     p.number("crown_belt_rubber", "thickness of the belt rubber between the belt plies").inUnit("m").positive().withDefault(0.004);
