@@ -104,7 +104,7 @@ tyrelab_add_test(test_explicit
           explicit/test_mesh_source_model.cpp
   LIBRARIES tyrelab_meshing_lib)
 add_dependencies(test_explicit tyrelab tyrelab_explicit tyrelab_meshing tyrelab_materials tyrelab_solid_elements
-                 tyrelab_rotary_spring tyrelab_tied_bar)
+                 tyrelab_contact tyrelab_rotary_spring tyrelab_tied_bar)
 
 # Mesh import (plugin meshing): Gmsh MSH 4.1 files, hand-written and as Gmsh writes them
 # (tests/meshing/data), and a run on an imported bar against the same bar generated.

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace tyrelab::test {
 
@@ -22,11 +23,19 @@ struct ExplicitRun {
     std::filesystem::path config() const { return dir.parent_path() / "config.json"; }
 };
 
-inline ExplicitRun runExplicit(const std::string& name, const nlohmann::json& analysis)
+// The file of a test plugin (tests/plugins), e.g. "tied_bar", for a config's "plugins".
+inline std::string testPlugin(const std::string& name)
+{
+    return std::string(TYRELAB_TEST_PLUGIN_DIR) + "/tyrelab_" + name + ".so";
+}
+
+// morePlugins: loaded besides the engine's four (names, or files as testPlugin gives them).
+inline ExplicitRun runExplicit(const std::string& name, const nlohmann::json& analysis,
+                               const std::vector<std::string>& morePlugins = {})
 {
     const auto d = scratchDir("explicit_" + name);
-    const nlohmann::json config = {{"plugins", {"explicit", "meshing", "materials", "solid_elements"}},
-                                   {"analysis", analysis}};
+    nlohmann::json config = {{"plugins", {"explicit", "meshing", "materials", "solid_elements"}}, {"analysis", analysis}};
+    for (const auto& p : morePlugins) config["plugins"].push_back(p);
     std::ofstream(d / "config.json") << config.dump(2);
     auto r = runCli("run " + (d / "config.json").string() + " --out " + (d / "out").string() + " --quiet");
     return {r.code, r.output, d / "out"};

@@ -11,11 +11,42 @@
 #include <istream>
 #include <ostream>
 #include <cmath>
+#include <span>
 #include <numbers>
 #include <cstdio>
 #include <unistd.h>
 
 namespace tyrelab::fe {
+
+namespace {
+
+// Node ties (Mesh::ties), u_h = sum_i w_i u_i. What a tied node holds (nodal forces or moments,
+// lumped mass or rotary inertia; `stride` values per node) goes to its masters with the weights:
+// the transpose of the tie, so the work f_h . du_h = sum_i w_i f_h . du_i stays the same, and for
+// the mass the row sums of the tied system's mass T^T M T.
+void spreadToMasters(std::span<const NodeTie> ties, std::span<double> a, int stride)
+{
+    for (const auto& t : ties)
+        for (int k = 0; k < stride; ++k) {
+            double& own = a[stride * t.node + k];
+            for (int i = 0; i < t.count; ++i) a[stride * t.masters[i] + k] += t.weights[i] * own;
+            own = 0.0;
+        }
+}
+
+// The tied nodes' velocities (or angular velocities) from their masters', 3 per node; their
+// positions then stay on the tie exactly (x += dt v).
+void followMasters(std::span<const NodeTie> ties, std::span<double> v)
+{
+    for (const auto& t : ties)
+        for (int k = 0; k < 3; ++k) {
+            double sum = 0.0;
+            for (int i = 0; i < t.count; ++i) sum += t.weights[i] * v[3 * t.masters[i] + k];
+            v[3 * t.node + k] = sum;
+        }
+}
+
+}  // namespace
 
 double Energies::balanceError() const
 {
@@ -117,6 +148,12 @@ CentralDifference::CentralDifference(ExplicitModel& model, const Log& log) : m_(
     for (std::size_t i = 0; i < s_.inertia.size(); ++i)
         if (m_.rotationalNodes[i] && !(s_.inertia[i] > 0.0))
             throw InputError("node " + std::to_string(m_.mesh.nodeIds[i]) + " has rotations but no rotary inertia");
+    // A tied node moves with its masters: they carry its mass (and a shell node's rotary
+    // inertia, to masters with rotations: ExplicitModel checks they have them).
+    for (const auto& t : m_.mesh.ties)
+        if (m_.hasRotations() && m_.rotationalNodes[t.node]) rotationalTies_.push_back(t);
+    spreadToMasters(m_.mesh.ties, s_.mass, 1);
+    if (m_.hasRotations()) spreadToMasters(rotationalTies_, s_.inertia, 1);
     for (const auto& [nodes, vel] : m_.initialVelocities)
         for (std::int32_t i : nodes)
             for (int k = 0; k < 3; ++k) s_.v[3 * i + k] = vel[k];
@@ -129,14 +166,23 @@ CentralDifference::CentralDifference(ExplicitModel& model, const Log& log) : m_(
                 if (m_.rotationalNodes[i])
                     for (int k = 0; k < 3; ++k) s_.omega[3 * i + k] = s_.rigid[b].angularVelocity[k];
     }
+    followTies();
 
     if (m_.contacts.empty()) return;
     s_.fContact.assign(3 * n, 0.0);
     s_.contacts.resize(m_.contacts.size());
     const double dt0 = std::min(m_.safety * stableDt_, m_.steps.front().maxTimeIncrement);
+    // A contact force at a tied node accelerates its masters: the mass it meets there (for the
+    // springs' time step and damping) is 1 / sum_i w_i^2 / m_i.
+    std::vector<double> contactMass = s_.mass;
+    for (const auto& t : m_.mesh.ties) {
+        double mobility = 0.0;
+        for (int i = 0; i < t.count; ++i) mobility += t.weights[i] * t.weights[i] / s_.mass[t.masters[i]];
+        contactMass[t.node] = 1.0 / mobility;
+    }
     for (std::size_t c = 0; c < m_.contacts.size(); ++c) {
         const ContactStart start =
-            m_.contacts[c].contact->initialise(ContactSetup{s_.mass, penaltyBasis, s_.x, dt0}, s_.contacts[c]);
+            m_.contacts[c].contact->initialise(ContactSetup{contactMass, penaltyBasis, s_.x, dt0}, s_.contacts[c]);
         const std::string who = "contact '" + m_.contacts[c].name + "': ";
         for (const auto& note : start.notes) log_.info(who + note);
         if (start.penetratingNodes > 0)
@@ -166,6 +212,8 @@ void CentralDifference::computeInternalForces(double dt)
         stableDt_ = std::min(stableDt_, r.stableTimeStep);
         hourglassStep_ += r.hourglassWork;
     }
+    spreadToMasters(m_.mesh.ties, s_.fInt, 3);
+    if (m_.hasRotations()) spreadToMasters(rotationalTies_, s_.mInt, 3);
 }
 
 // Every contact adds its forces at the current state; the step limit of their springs combines
@@ -192,9 +240,17 @@ void CentralDifference::computeExternalForces(const Step& step, double t)
     // Contact forces act as loads: in the accelerations, the reactions, the rigid bodies' forces.
     for (std::size_t i = 0; i < s_.fContact.size(); ++i) s_.fExt[i] = s_.fContact[i];
     addStepLoads(step, t, s_.x, s_.mass, s_.fExt);
+    spreadToMasters(m_.mesh.ties, s_.fExt, 3);
     if (!m_.hasRotations()) return;
     std::fill(s_.mExt.begin(), s_.mExt.end(), 0.0);
     addStepMoments(step, t, s_.mExt);
+    spreadToMasters(rotationalTies_, s_.mExt, 3);
+}
+
+void CentralDifference::followTies()
+{
+    followMasters(m_.mesh.ties, s_.v);
+    if (m_.hasRotations()) followMasters(rotationalTies_, s_.omega);
 }
 
 // Each rigid body's velocity update with the prescribed components of the step: velocities at
@@ -388,6 +444,7 @@ void CentralDifference::run(const Observers& obs, double checkpointInterval)
         const double dtMid = start ? 0.5 * dtNext : 0.5 * (dtPrev_ + dtNext);
         double e = 0.0;
         for (std::size_t d = 0; d < 3 * n; ++d) {
+            if (m_.isTied(d / 3)) continue;  // its mass is its masters'
             const double m = s_.mass[d / 3];
             if (constrained[d]) {
                 e += 0.5 * m * s_.v[d] * s_.v[d];
@@ -555,7 +612,9 @@ void CentralDifference::run(const Observers& obs, double checkpointInterval)
                                                                  double(step.equilibrium->rampIterations))
                              : tStep + dt;
                 const double alpha = dampingCoefficient(step, tStep, dtMid);
-                for (std::size_t i = 0; i < 3 * n; ++i) accel[i] = (s_.fExt[i] - s_.fInt[i]) / s_.mass[i / 3];
+                // Tied nodes have neither mass nor force: their velocity follows the masters' below.
+                for (std::size_t i = 0; i < 3 * n; ++i)
+                    accel[i] = m_.isTied(i / 3) ? 0.0 : (s_.fExt[i] - s_.fInt[i]) / s_.mass[i / 3];
                 vOld = s_.v;
                 // Mass-proportional damping, implicit in v (stable for any alpha dt).
                 for (std::size_t i = 0; i < 3 * n; ++i)
@@ -566,6 +625,7 @@ void CentralDifference::run(const Observers& obs, double checkpointInterval)
                     advanceRotations(step, 0.5 * (tStep + tNext), dtMid, alpha);
                 }
                 moveRigidBodies(step, tStep, 0.5 * (tStep + tNext), tNext, dtMid, dt, alpha);
+                followTies();
                 // The damping force alpha m v_avg does work on the free components only: where a
                 // constraint sets the velocity, the reaction supplies the whole force.
                 double dampingPower = 0.0;

@@ -30,7 +30,9 @@ struct SolverState {
     double time = 0.0;
     long long step = 0;
     double dt = 0.0;
-    std::vector<double> x, v, u, fInt, fExt, reaction, mass;  // 3 per node (mass: 1 per node)
+    // 3 per node (mass: 1 per node). A node the mesh ties to masters has neither mass nor force
+    // (its masters carry them) and its masters' weighted velocity.
+    std::vector<double> x, v, u, fInt, fExt, reaction, mass;
     std::vector<fe::ElementBlockState> blocks;                 // per part
     std::vector<RigidBodyState> rigid;                         // per rigid body
     std::vector<double> fContact;                              // contact forces (part of fExt), 3 per node
@@ -94,6 +96,9 @@ private:
     // alpha, and the prescribed rotations of the step (rigid bodies' nodes follow their body).
     void advanceRotations(const Step& step, double tMid, double dtMid, double alpha);
     void moveRigidBodies(const Step& step, double tNow, double tMid, double tEnd, double dtMid, double dt, double alpha);
+    // Tied nodes' velocities (and angular velocities) from their masters', after every update
+    // that sets velocities.
+    void followTies();
     // The static step's convergence measures: relative residual and relative distance to
     // equilibrium (velocity / estimated lowest frequency).
     // Moments enter the residual as forces at the lever arm `length` (the model's size).
@@ -124,6 +129,9 @@ private:
     double stableDt_ = 0.0;
     double hourglassStep_ = 0.0;
     double contactWork_ = 0.0;  // interface work of the contacts in the last step
+    // The mesh's ties of nodes with rotations (shell nodes), whose moments, rotary inertia and
+    // angular velocity are tied too.
+    std::vector<NodeTie> rotationalTies_;
 };
 
 }  // namespace tyrelab::fe

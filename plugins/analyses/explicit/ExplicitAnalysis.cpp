@@ -137,28 +137,6 @@ void addStepParams(ParamSet& p)
 
 ParamSet ExplicitAnalysis::params()
 {
-    ParamSet part;
-    part.string("name", "part name").required();
-    part.string("elements", "element set of the mesh (\"all\" for every element)").required();
-    part.add("material", ParamType::Object, "material: {\"type\": ..., parameters}").required();
-    part.add("element", ParamType::Object, "element formulation: {\"type\": \"hex8_reduced\", ...}").required();
-    part.boolean("rigid", "rigid part: its elements give mass and inertia only; it moves with a rigid body")
-        .withDefault(false);
-
-    ParamSet body;
-    body.string("name", "rigid body name").required();
-    body.add("parts", ParamType::Array, "rigid parts that make up the body")
-        .withDefault(json::array())
-        .eachItem(ParamSpec::of("part", ParamType::String, "a part name"));
-    body.string("nodes", "node set of deformable parts attached to the body (shared nodes, e.g. a bead on its rim)");
-    body.add("reference_point", ParamType::Array, "point whose motion the body's constraints prescribe (default: "
-                                                  "the centre of mass)")
-        .inUnit("m");
-    body.add("rotation_axis", ParamType::Array, "present: the body rotates about this axis only (a revolute joint); "
-                                                "its rotation is the component spin");
-    body.add("initial_velocity", ParamType::Array, "initial velocity of the reference point").inUnit("m/s").withDefault({0.0, 0.0, 0.0});
-    body.add("initial_angular_velocity", ParamType::Array, "initial angular velocity").inUnit("rad/s").withDefault({0.0, 0.0, 0.0});
-
     ParamSet iv;
     iv.string("nodes", "node set").required();
     iv.add("velocity", ParamType::Array, "[vx, vy, vz]").inUnit("m/s").required();
@@ -181,17 +159,12 @@ ParamSet ExplicitAnalysis::params()
 
     ParamSet p;
     p.add("mesh", ParamType::Object, "mesh source: {\"type\": \"block\", ...}").required();
-    p.add("parts", ParamType::Array, "parts: element set + material + element formulation")
-        .required()
-        .eachItem(ParamSpec::of("part", ParamType::Object, "a part").withFields(part));
+    ExplicitModel::addPartParams(p);
     p.add("node_sets", ParamType::Object,
           "node sets by region, beside the mesh's: {\"NAME\": {\"box_min\": [x, y, z], \"box_max\": [x, y, z]}} or "
           "{\"NAME\": {\"nearest\": [x, y, z]}} (the one node nearest the point)")
         .withDefault(json::object());
     p.add("curves", ParamType::Object, "named load curves: {\"ramp\": [[t0, v0], [t1, v1], ...]}").withDefault(json::object());
-    p.add("rigid_bodies", ParamType::Array, "rigid bodies: rigid parts and attached nodes moving as one 6-DOF body")
-        .withDefault(json::array())
-        .eachItem(ParamSpec::of("rigid body", ParamType::Object, "a rigid body").withFields(body));
     p.add("initial_velocity", ParamType::Array, "initial velocities of node sets")
         .withDefault(json::array())
         .eachItem(ParamSpec::of("initial", ParamType::Object, "an initial velocity").withFields(iv));

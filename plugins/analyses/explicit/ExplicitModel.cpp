@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
 
 namespace tyrelab::fe {
@@ -102,14 +103,14 @@ std::optional<Vec3> optionalVector(const ConfigNode& node, const std::string& ke
     return node.vector3(key);
 }
 
-// Rigid bodies: their rigid parts' nodes and attached nodes; every rigid part in one body, no
-// node in two.
-void buildRigidBodies(ExplicitModel& m, const ConfigNode& bodies)
+// Rigid bodies (none without `bodies`): their rigid parts' nodes and attached nodes; every rigid
+// part in one body, no node in two, no tied node (its motion follows its masters').
+void buildRigidBodies(ExplicitModel& m, const std::optional<ConfigNode>& bodies, const ConfigNode& analysis)
 {
     std::vector<int> nodeOwner(m.mesh.nodeCount(), -1);
     std::vector<int> partOwner(m.parts.size(), -1);
-    for (std::size_t b = 0; b < bodies.value().size(); ++b) {
-        const ConfigNode bn = bodies[b];
+    for (std::size_t b = 0; bodies && b < bodies->value().size(); ++b) {
+        const ConfigNode bn = (*bodies)[b];
         RigidBody body;
         body.name = bn.string("name");
         for (const auto& other : m.rigidBodies)
@@ -138,6 +139,9 @@ void buildRigidBodies(ExplicitModel& m, const ConfigNode& bodies)
             if (nodeOwner[i] >= 0)
                 throw bn.fail("node " + std::to_string(m.mesh.nodeIds[i]) + " is also in rigid body '" +
                               m.rigidBodies[nodeOwner[i]].name + "'");
+            if (m.isTied(i))
+                throw bn.fail("node " + std::to_string(m.mesh.nodeIds[i]) + " of rigid body '" + body.name +
+                              "' is tied to master nodes by the mesh: it cannot be in a rigid body (its masters can)");
             nodeOwner[i] = static_cast<int>(b);
         }
         body.nodes = std::move(nodes);
@@ -155,7 +159,7 @@ void buildRigidBodies(ExplicitModel& m, const ConfigNode& bodies)
     }
     for (std::size_t p = 0; p < m.parts.size(); ++p)
         if (m.parts[p].rigid && partOwner[p] < 0)
-            throw bodies.fail("rigid part '" + m.parts[p].name + "' belongs to no rigid body");
+            throw (bodies ? *bodies : analysis).fail("rigid part '" + m.parts[p].name + "' belongs to no rigid body");
 }
 
 void buildParts(ExplicitModel& m, const ConfigNode& partsNode, const Registry& registry)
@@ -314,11 +318,16 @@ void buildStep(const ExplicitModel& m, const ConfigNode& node, Step& step)
             if (kind == "displacement")
                 throw b["components"].fail("rotations of nodes are prescribed as \"fixed\" or \"velocity\" [rad/s]");
         }
-        for (std::int32_t n : c.nodes)
+        for (std::int32_t n : c.nodes) {
             for (const auto& body : m.rigidBodies)
                 if (std::binary_search(body.nodes.begin(), body.nodes.end(), n))
                     throw b["nodes"].fail("node " + std::to_string(m.mesh.nodeIds[n]) + " of set '" + c.set +
                                           "' moves with rigid body '" + body.name + "': constrain the body instead");
+            if (m.isTied(n))
+                throw b["nodes"].fail("node " + std::to_string(m.mesh.nodeIds[n]) + " of set '" + c.set +
+                                      "' is tied to master nodes by the mesh (its motion follows theirs): "
+                                      "constrain its masters instead");
+        }
         c.kind = kind == "fixed" ? Constraint::Kind::Fixed
                  : kind == "velocity" ? Constraint::Kind::Velocity
                                       : Constraint::Kind::Displacement;
@@ -424,12 +433,16 @@ void buildStep(const ExplicitModel& m, const ConfigNode& node, Step& step)
     }
     if (node.has("max_time_increment")) step.maxTimeIncrement = node.number("max_time_increment");
 
-    // Matrices of 6-dof (shell) parts are not assembled yet: no tangents with rotations.
-    if (m.hasRotations() && (node.has("frequency") || !node["extract_modes"].value().empty() ||
-                             (step.equilibrium && step.equilibrium->solver == StaticControl::Solver::Newton))) {
+    // Eigen extractions and Newton steps assemble matrices, which hold neither 6-dof (shell)
+    // parts nor node ties yet.
+    if ((m.hasRotations() || !m.mesh.ties.empty()) &&
+        (node.has("frequency") || !node["extract_modes"].value().empty() ||
+         (step.equilibrium && step.equilibrium->solver == StaticControl::Solver::Newton))) {
         const char* key = node.has("frequency") ? "frequency" : node.has("static") ? "static" : "extract_modes";
-        throw node[key].fail("parts with rotational degrees of freedom (shells) are not yet supported by eigen "
-                             "extractions and the Newton solver; use dynamic steps or \"dynamic_relaxation\"");
+        const std::string what = m.hasRotations() ? "parts with rotational degrees of freedom (shells) are"
+                                                  : "node ties of the mesh (multi-point constraints) are";
+        throw node[key].fail(what + " not yet supported by eigen extractions and the Newton solver; use dynamic "
+                                    "steps or \"dynamic_relaxation\"");
     }
     if (node.has("frequency")) {
         for (const char* key : {"loads", "damping"})
@@ -456,7 +469,70 @@ void buildStep(const ExplicitModel& m, const ConfigNode& node, Step& step)
     }
 }
 
+// The parts and rigid bodies the mesh source proposes (MeshSource::defaultModel), checked by the
+// declarations of a config's own and under a source that names the mesh source, so that an
+// error in them says where it comes from.
+ConfigNode proposedModel(const ConfigNode& a, const MeshSource& source)
+{
+    ParamSet declarations;
+    ExplicitModel::addPartParams(declarations);
+    const ConfigNode raw(std::make_shared<const json>(source.defaultModel()),
+                         a.source() + ": " + a["mesh"].path() + " (parts and rigid bodies of the '" +
+                             a["mesh"].string("type") + "' mesh source)");
+    return ConfigNode(std::make_shared<const json>(declarations.validate(raw)), raw.source());
+}
+
+// The mesh's node ties: the per-node mask, and a node with rotations (a shell node) tied to
+// masters that all have them too, so that its moments have rotations to go to.
+void markTies(ExplicitModel& m, const ConfigNode& mesh)
+{
+    if (m.mesh.ties.empty()) return;
+    m.tiedNodes.assign(m.mesh.nodeCount(), 0);
+    for (const auto& t : m.mesh.ties) {
+        m.tiedNodes[t.node] = 1;
+        if (!m.hasRotations() || !m.rotationalNodes[t.node]) continue;
+        for (int i = 0; i < t.count; ++i)
+            if (!m.rotationalNodes[t.masters[i]])
+                throw mesh.fail("node " + std::to_string(m.mesh.nodeIds[t.node]) +
+                                " has rotations (a shell node) but its tie's master " +
+                                std::to_string(m.mesh.nodeIds[t.masters[i]]) + " has none");
+    }
+}
+
 }  // namespace
+
+void ExplicitModel::addPartParams(ParamSet& p)
+{
+    ParamSet part;
+    part.string("name", "part name").required();
+    part.string("elements", "element set of the mesh (\"all\" for every element)").required();
+    part.add("material", ParamType::Object, "material: {\"type\": ..., parameters}").required();
+    part.add("element", ParamType::Object, "element formulation: {\"type\": \"hex8_reduced\", ...}").required();
+    part.boolean("rigid", "rigid part: its elements give mass and inertia only; it moves with a rigid body")
+        .withDefault(false);
+
+    ParamSet body;
+    body.string("name", "rigid body name").required();
+    body.add("parts", ParamType::Array, "rigid parts that make up the body")
+        .withDefault(json::array())
+        .eachItem(ParamSpec::of("part", ParamType::String, "a part name"));
+    body.string("nodes", "node set of deformable parts attached to the body (shared nodes, e.g. a bead on its rim)");
+    body.add("reference_point", ParamType::Array, "point whose motion the body's constraints prescribe (default: "
+                                                  "the centre of mass)")
+        .inUnit("m");
+    body.add("rotation_axis", ParamType::Array, "present: the body rotates about this axis only (a revolute joint); "
+                                                "its rotation is the component spin");
+    body.add("initial_velocity", ParamType::Array, "initial velocity of the reference point").inUnit("m/s").withDefault({0.0, 0.0, 0.0});
+    body.add("initial_angular_velocity", ParamType::Array, "initial angular velocity").inUnit("rad/s").withDefault({0.0, 0.0, 0.0});
+
+    // No defaults at this level: an absent key is taken from the mesh source.
+    p.add("parts", ParamType::Array, "parts: element set + material + element formulation (absent: those the mesh "
+                                     "source proposes)")
+        .eachItem(ParamSpec::of("part", ParamType::Object, "a part").withFields(part));
+    p.add("rigid_bodies", ParamType::Array, "rigid bodies: rigid parts and attached nodes moving as one 6-DOF body "
+                                            "(absent: those the mesh source proposes, if any)")
+        .eachItem(ParamSpec::of("rigid body", ParamType::Object, "a rigid body").withFields(body));
+}
 
 ExplicitModel ExplicitModel::build(const ConfigNode& a, const Registry& registry)
 {
@@ -483,8 +559,19 @@ ExplicitModel ExplicitModel::build(const ConfigNode& a, const Registry& registry
             }
         }
 
-    buildParts(m, a["parts"], registry);
-    buildRigidBodies(m, a["rigid_bodies"]);
+    // Parts and rigid bodies: the config's, else those the mesh source proposes.
+    std::optional<ConfigNode> proposed;
+    auto given = [&](const char* key) -> std::optional<ConfigNode> {
+        if (a.has(key)) return a[key];
+        if (!proposed) proposed = proposedModel(a, *source);
+        if (proposed->has(key)) return (*proposed)[key];
+        return std::nullopt;
+    };
+    const auto parts = given("parts");
+    if (!parts) throw a.fail("\"parts\" is required (the mesh source defines none)");
+    buildParts(m, *parts, registry);
+    markTies(m, a["mesh"]);
+    buildRigidBodies(m, given("rigid_bodies"), a);
 
     // Contacts: created by their plugin, their names resolved against the mesh and the curves now.
     const ConfigNode contacts = a["contact"];

@@ -3,13 +3,16 @@
 // mesh (from a mesh source), parts (an element set with one material and one element
 // formulation each; the engine's blocks), curves, initial velocities, output requests, and
 // the steps (as the steps of a CalculiX/Abaqus deck: each a duration with the constraints,
-// loads and damping active in it, dynamic or static). A config without "steps" is one step.
-// Everything is checked here, before a time step is taken, with messages naming the JSON path.
+// loads and damping active in it, dynamic or static). A config without "steps" is one step;
+// one without "parts" (or "rigid_bodies") takes those its mesh source proposes
+// (MeshSource::defaultModel). Everything is checked here, before a time step is taken, with
+// messages naming the JSON path.
 #include "ExtractionRequest.hpp"
 #include "RigidBody.hpp"
 
 #include "tyrelab/ConfigNode.hpp"
 #include "tyrelab/Material.hpp"
+#include "tyrelab/Parameters.hpp"
 #include "tyrelab/Registry.hpp"
 #include "tyrelab/fe/Contact.hpp"
 #include "tyrelab/fe/ElementAssembly.hpp"
@@ -155,8 +158,14 @@ struct ExplicitModel {
     // formulation has 6 dofs per node, a shell); empty when no part has.
     std::vector<char> rotationalNodes;
     bool hasRotations() const { return !rotationalNodes.empty(); }
+    // Per node: 1 if the mesh ties it to master nodes (Mesh::ties); empty when it ties none.
+    std::vector<char> tiedNodes;
+    bool isTied(std::size_t node) const { return !tiedNodes.empty() && tiedNodes[node]; }
 
     static ExplicitModel build(const ConfigNode& analysis, const Registry& registry);
+    // Declarations of "parts" and "rigid_bodies": the analysis' parameters, and the same checks
+    // (and defaults) for what a mesh source proposes.
+    static void addPartParams(ParamSet& p);
     double endTime() const;  // sum of the step durations
 };
 
