@@ -23,6 +23,7 @@ add_library(tyrelab_core SHARED
   src/PluginHost.cpp
   src/Registrar.cpp
   src/Registry.cpp
+  src/EngineRun.cpp
   src/Study.cpp
   src/Sweep.cpp
   src/Version.cpp

@@ -6,7 +6,8 @@
 // mass-weighted damping that gives the fraction zeta of critical at it, alpha = 4 pi zeta f —
 // the "damping" the other tests and user runs take ({"alpha": ...}). The summary also gives the
 // one-dimensional estimate c / (4 H) the tests use by default, for comparison.
-#include "EngineRun.hpp"
+#include "SoilEngines.hpp"
+#include "tyrelab/EngineRun.hpp"
 
 #include "tyrelab/Parameters.hpp"
 

@@ -7,7 +7,8 @@
 // section). Uniaxial strain: ΔV/V0 = −u_top / H (FE), 1 − (z_max − z_min)/(z_max0 − z_min0)
 // over the particle centres (SPH, free of the contact offsets). With a0 = a1 = a2 = 0 the soil carries no
 // deviator and the curve must be the material's own loading curve p(ln(1 − ΔV/V0)).
-#include "EngineRun.hpp"
+#include "SoilEngines.hpp"
+#include "tyrelab/EngineRun.hpp"
 #include "SoilMaterial.hpp"
 
 #include "tyrelab/Parameters.hpp"

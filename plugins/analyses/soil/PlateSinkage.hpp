@@ -6,7 +6,8 @@
 // `rigid_surface` disc contact; SPH: a particle lattice and a disc rigid body. Pressure is the
 // plate force over the full plate area π b² (four times the quarter's force). Several radii
 // give the `plate_radius,sinkage,pressure` table `identify.bekker` reads.
-#include "EngineRun.hpp"
+#include "SoilEngines.hpp"
+#include "tyrelab/EngineRun.hpp"
 #include "SoilMaterial.hpp"
 
 #include "tyrelab/Parameters.hpp"

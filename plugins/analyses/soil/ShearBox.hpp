@@ -6,7 +6,8 @@
 // particle lattice, the walls as rigid bodies), ShearBoxModels.hpp. Two phases per normal
 // pressure: consolidation (force ramped), then shear (lower half displaced). Shear stress = the
 // fixed half's horizontal force over the block's cross-section L × W.
-#include "EngineRun.hpp"
+#include "SoilEngines.hpp"
+#include "tyrelab/EngineRun.hpp"
 #include "SoilMaterial.hpp"
 
 #include "tyrelab/Parameters.hpp"

@@ -7,7 +7,8 @@
 // fitted curves with the simulated points and c, φ with the law's own shear strength at the
 // tested pressures (SoilMaterial.hpp, shearStrength). An optional second plate-sinkage test
 // (compare_sinkage, e.g. FE beside SPH) is identified and reported beside the first.
-#include "EngineRun.hpp"
+#include "SoilEngines.hpp"
+#include "tyrelab/EngineRun.hpp"
 #include "SoilMaterial.hpp"
 
 #include "tyrelab/Parameters.hpp"

@@ -1,17 +1,10 @@
-#include "EngineRun.hpp"
+#include "tyrelab/EngineRun.hpp"
+
+#include "tyrelab/Errors.hpp"
 
 #include <fstream>
 
-namespace tyrelab::soiltest {
-
-std::vector<std::string> fePlugins(bool contact)
-{
-    std::vector<std::string> p{"explicit", "meshing", "materials", "solid_elements", "soil_materials"};
-    if (contact) p.push_back("contact");
-    return p;
-}
-
-std::vector<std::string> sphPlugins() { return {"sph", "materials", "soil_materials"}; }
+namespace tyrelab {
 
 void writeJson(const std::filesystem::path& file, const json& value)
 {
@@ -53,4 +46,4 @@ std::filesystem::path EngineRun::run(RunContext& ctx, const std::string& folder)
     return runInto(*engine_, ctx, folder);
 }
 
-}  // namespace tyrelab::soiltest
+}  // namespace tyrelab
