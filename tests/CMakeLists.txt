@@ -233,6 +233,6 @@ add_dependencies(test_shell tyrelab tyrelab_explicit tyrelab_meshing tyrelab_mat
                  tyrelab_shell_elements tyrelab_contact)
 
 # The tyre generator and its tests (plugin tyre): size codes, mesh counts, a closed mesh, masses.
-tyrelab_add_test(test_tyre SOURCES tyre/test_tyre_generator.cpp LIBRARIES tyrelab_tyre_lib)
+tyrelab_add_test(test_tyre SOURCES tyre/test_tyre_generator.cpp tyre/test_tyre_runs.cpp LIBRARIES tyrelab_tyre_lib)
 add_dependencies(test_tyre tyrelab tyrelab_tyre tyrelab_materials tyrelab_composite tyrelab_solid_elements
-                 tyrelab_solid_shell tyrelab_shell_elements)
+                 tyrelab_solid_shell tyrelab_shell_elements tyrelab_explicit tyrelab_contact)

@@ -55,6 +55,11 @@ Analyses of the shipped plugins (see `tyrelab plugins` for all):
   soil.*                 virtual soil lab: confined_compression, plate_sinkage, shear_box
                          (FE or SPH; constant-area SPH box), identify (Bekker and shear
                          parameters), block_eigen
+  tyre.*                 the FE radial tyre from its size code (295/75R22.5, ...):
+                         build (tyre.vtu, model.json, counts, masses, mesh checks),
+                         inflation, load_deflection (beside the published curve); the
+                         mesh source {"type": "tyre"} gives any explicit config the tyre
+                         (comprehensive or simplified model) with its parts and rim
   composite.halpin_tsai  cord-rubber ply constants from cords and rubber
   composite.laminate     classical laminate theory: A, B, D of a ply stack
   material.point         one material point along a strain or stress path

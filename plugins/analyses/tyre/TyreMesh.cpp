@@ -258,6 +258,20 @@ fe::Mesh buildTyreMesh(const TyreSize& size, const TyreShape& s, const TyreConto
                    rimNode(1, l, j), rimNode(1, l + 1, j), rimNode(1, l + 1, j + 1), rimNode(1, l, j + 1)},
                   0);
     std::sort(rim.begin(), rim.end());
+
+    // Probes for the tests' histories: the tread's centre line at the contact point (theta = 0)
+    // and opposite it, and the sidewall's outermost node at the widest station on either side,
+    // ahead of the axle (theta = 90 deg), clear of the footprint.
+    const int top = b.hasRing(TreadTop, kCentre) ? TreadTop : base;
+    mesh.nodeSets["probe_crown_bottom"] = {b.node(top, kCentre, 0, true)};
+    mesh.nodeSets["probe_crown_top"] = {b.node(top, kCentre, o.refinedSectors / 2, true)};
+    int widest = kCentre;
+    for (int i = kCentre; i < kStations; ++i)
+        if (stationAt(contour, i).y > stationAt(contour, widest).y) widest = i;
+    const int side = full ? Outer : Inner;
+    const int quarter = b.sectorsAt(widest) / 4;
+    mesh.nodeSets["probe_side_right"] = {b.node(side, widest, quarter, refinedStation(widest))};
+    mesh.nodeSets["probe_side_left"] = {b.node(side, kStations - 1 - widest, quarter, refinedStation(widest))};
     return mesh;
 }
 

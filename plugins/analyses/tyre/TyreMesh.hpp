@@ -21,7 +21,10 @@
 // Sets: element sets per part (the names of the model's parts) and per region (region_01 ...
 // region_14: the stack elements of that region, both sides); node set "rim" (the rim barrel and
 // the tyre's bead nodes, which move with it); face sets "inner_surface" (the cavity wall, for the
-// inflation pressure) and "tread" (the tread's outer faces and the groove bottoms, for contact).
+// inflation pressure) and "tread" (the tread's outer faces and the groove bottoms, for contact);
+// single-node probes "probe_crown_bottom" / "probe_crown_top" (tread centre at theta = 0 and
+// 180 deg) and "probe_side_left" / "probe_side_right" (outermost sidewall node at the widest
+// station, theta = 90 deg).
 #include "TyreContour.hpp"
 #include "TyreShape.hpp"
 #include "TyreSize.hpp"

@@ -1,6 +1,8 @@
 // Plugin "tyre": the parametric FE tyre (mesh source "tyre": comprehensive and simplified
 // models, rigid rim) and its rigid-road tests (docs/tyre.md).
 #include "TyreBuild.hpp"
+#include "TyreInflation.hpp"
+#include "TyreLoadDeflection.hpp"
 #include "TyreMeshSource.hpp"
 
 #include "tyrelab/PluginApi.hpp"
@@ -17,6 +19,13 @@ void registerAll(tyrelab::Registrar& r)
     r.add<TyreBuild>(tyrelab::ComponentKind::Analysis, "tyre.build",
                      "generate a tyre and write it (tyre.vtu, model.json) with its counts, masses and mesh checks",
                      TyreBuild::params());
+    r.add<TyreInflation>(tyrelab::ComponentKind::Analysis, "tyre.inflation",
+                         "the tyre inflated on its held rim (static): outer radius, section width and their growth",
+                         TyreInflation::params());
+    r.add<TyreLoadDeflection>(tyrelab::ComponentKind::Analysis, "tyre.load_deflection",
+                              "the inflated tyre pressed on a rigid road by rim loads (static): deflection, contact "
+                              "patch and pressures per load, beside the published curve",
+                              TyreLoadDeflection::params());
 }
 
 }  // namespace
