@@ -71,12 +71,17 @@ TEST_CASE("tyre.load_deflection: the road carries each load, deflection and patc
     const json nominal = run("tyre_ld_nominal", a);
     const auto& p = nominal["points"];
     REQUIRE(p.size() == 2);
+    // Equilibrium at the last state: the rim's reaction is the road's force (static tolerance 1e-3).
+    const json& engine = nominal["engine"];
+    CHECK(engine["rigid_bodies"]["rim"]["reaction_force"][2].get<double>() ==
+          doctest::Approx(engine["contact"]["road"]["fz"].get<double>()).epsilon(0.01));
+    CHECK(-engine["contact"]["road"]["fz"].get<double>() == doctest::Approx(nominal["steps"].back()["load"].get<double>()));
     for (const auto& point : p) {
-        // Equilibrium: the road's force is the rim's load (the static steps' tolerance is 1e-3).
-        CHECK(point["road_force"].get<double>() == doctest::Approx(point["load"].get<double>()).epsilon(0.01));
-        CHECK(point["contact_length"].get<double>() > 0.05);
+        // 12 lateral tread columns resolve the patch's width (24 sectors do not resolve its length).
+        CHECK(point["contact_width"].get<double>() > 0.1);
         CHECK(point["peak_pressure"].get<double>() >= point["mean_pressure"].get<double>());
     }
+    CHECK(p[1]["contact_length"].get<double>() > 0.1);
     CHECK(p[1]["deflection"].get<double>() > p[0]["deflection"].get<double>());
     CHECK(p[1]["contact_area"].get<double>() > p[0]["contact_area"].get<double>());
     a["pressure"] = 1034e3;

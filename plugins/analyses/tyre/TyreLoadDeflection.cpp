@@ -143,6 +143,7 @@ void TyreLoadDeflection::run(RunContext& ctx)
             throw NumericalError(dir.string() + "/history.csv: no row at the end of a step (t = " + formatNumber(end) + ")");
         return row;
     };
+    // The force the road plane takes: the tyre presses it down (-z).
     const auto fz = h.numbers("road.fz[N]"), area = h.numbers("road.area[m^2]"), length = h.numbers("road.length[m]"),
                width = h.numbers("road.width[m]");
     // The computed states, from the unloaded one.
@@ -156,13 +157,13 @@ void TyreLoadDeflection::run(RunContext& ctx)
             const auto pr = CsvTable::read(footprint).numbers("pressure[Pa]");
             if (!pr.empty()) p = *std::max_element(pr.begin(), pr.end());
         }
-        force.push_back(fz[r]);
+        force.push_back(-fz[r]);
         defl.push_back(deflections_[k]);
         len.push_back(length[r]);
         wid.push_back(width[r]);
         are.push_back(area[r]);
         peak.push_back(p);
-        steps.push_back({{"deflection", deflections_[k]}, {"load", fz[r]}, {"contact_length", length[r]},
+        steps.push_back({{"deflection", deflections_[k]}, {"load", -fz[r]}, {"contact_length", length[r]},
                          {"contact_width", width[r]}, {"contact_area", area[r]}, {"peak_pressure", p}});
     }
     for (std::size_t k = 1; k < force.size(); ++k)

@@ -138,7 +138,7 @@ fe::BlockStepResult BelytschkoTsay::internalForces(const fe::BlockStep& step) co
                 finishElement(step, e, f, s, work[c].drilling, chunk.waveRatio, fl, ml, result.stableTimeStep);
         }
         return result;
-    });
+    }, kParallelElements / 4);  // about three times a one-point hexahedron per element
 }
 
 }  // namespace tyrelab::elements::shells

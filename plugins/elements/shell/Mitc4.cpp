@@ -183,7 +183,7 @@ fe::BlockStepResult Mitc4::internalForces(const fe::BlockStep& step) const
                 finishElement(step, e, f, s, drilling[c], chunk.waveRatio, fl, ml, result.stableTimeStep);
         }
         return result;
-    });
+    }, kParallelElements / 8);  // about ten times a one-point hexahedron per element (5 plies, 4 points)
 }
 
 }  // namespace tyrelab::elements::shells

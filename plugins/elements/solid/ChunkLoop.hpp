@@ -27,9 +27,15 @@ struct ChunkResult {
     }
 };
 
+// Blocks below this many elements run on one thread: waking a team costs more than their
+// elements (and far more on a loaded machine). Kernels far dearer per element than a one-point
+// hexahedron (shells with layered sections, solid-shells) pass a smaller count.
+constexpr std::size_t kParallelElements = 2048;
+
 // kernel(first element, element count) -> ChunkResult, for chunks of `width` elements.
 template <class Kernel>
-fe::BlockStepResult forEachChunk(std::size_t elements, int width, Kernel&& kernel)
+fe::BlockStepResult forEachChunk(std::size_t elements, int width, Kernel&& kernel,
+                                 std::size_t parallelElements = kParallelElements)
 {
     constexpr std::int64_t kGroups = 256;
     const auto chunks = static_cast<std::int64_t>((elements + width - 1) / width);
@@ -37,10 +43,8 @@ fe::BlockStepResult forEachChunk(std::size_t elements, int width, Kernel&& kerne
     double dt = std::numeric_limits<double>::infinity();
     std::int64_t inverted = std::numeric_limits<std::int64_t>::max();
     std::exception_ptr failure;
-    // Small blocks run on one thread: waking a team costs more than their elements (and far
-    // more on a loaded machine). The partition is the same either way, so are the results.
-    constexpr std::size_t kParallelElements = 2048;
-#pragma omp parallel for schedule(static) reduction(min : dt, inverted) if (elements >= kParallelElements)
+    // The partition is the same on one thread or many, so are the results.
+#pragma omp parallel for schedule(static) reduction(min : dt, inverted) if (elements >= parallelElements)
     for (std::int64_t g = 0; g < kGroups; ++g) {
         double w = 0.0;
         try {

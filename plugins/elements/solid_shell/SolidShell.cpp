@@ -488,7 +488,7 @@ fe::BlockStepResult SolidShell::internalForces(const fe::BlockStep& step) const
     const ShellRule& rule = shellRule(thicknessPoints_);
     return forEachChunk(step.block.size(), W, [&](std::size_t first, int n) {
         return shellChunk(step, rule, enhancementIterations_, first, n);
-    });
+    }, kParallelElements / 8);  // about seven times a one-point hexahedron per element
 }
 
 }  // namespace tyrelab::elements
