@@ -63,6 +63,12 @@ TEST_CASE("tyre.inflation: the tyre grows outwards, in proportion to the pressur
     CHECK(g2 / g1 == doctest::Approx(2.0).epsilon(0.1));
     CHECK(high["outer_radius"].get<double>() == doctest::Approx(high["unloaded_outer_radius"].get<double>() + g2));
     CHECK(high["width_growth"].get<double>() > 0.0);
+    // The comprehensive model of the same tyre inflates too (no element inverts) and grows alike:
+    // the two models' stacks differ in bending (three cord surfaces 8 mm apart against one
+    // laminate), so only the same order is asked here; docs/tyre.md gives the figures.
+    a["tyre"]["model"] = "comprehensive";
+    const json full = run("tyre_inflation_comprehensive", a);
+    CHECK(full["radial_growth"].get<double>() / g2 == doctest::Approx(1.0).epsilon(0.35));
 }
 
 TEST_CASE("tyre.load_deflection: the road carries each load, deflection and patch grow with it, a higher pressure is stiffer")

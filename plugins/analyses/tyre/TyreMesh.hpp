@@ -3,7 +3,7 @@
 // theta = 0 under the axle) into a finite-element mesh, for the two models of docs/tyre.md:
 //
 //   comprehensive  three node surfaces through the carcass/belt stack: two layers
-//                  of solid-shell rubber matrix between them and a cord shell on each surface
+//                  of rubber-matrix hexahedra between them and a cord shell on each surface
 //                  (sidewall: radial cords on all three; crown: radial under, -22 deg in the
 //                  middle, +22 deg on top), sharing nodes;
 //   simplified     one layered composite shell per region on the stack's mid-surface;

@@ -14,7 +14,7 @@ ParamSet TyreMeshSource::params()
     ParamSet p;
     p.string("size", "tyre size code: metric W/AA R D (295/75R22.5, LT265/70R17) or flotation OD x W R D (31x10.50R15)")
         .withDefault("295/75R22.5");
-    p.string("model", "comprehensive: solid-shell matrix layers with cord shells; simplified: one layered composite "
+    p.string("model", "comprehensive: rubber-matrix solid layers with cord shells; simplified: one layered composite "
                       "shell per region")
         .oneOf({"comprehensive", "simplified"})
         .withDefault("simplified");

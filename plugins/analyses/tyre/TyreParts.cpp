@@ -103,8 +103,10 @@ ParamSet tyreFormulationParams()
 {
     ParamSet p;
     // Objects of any keys: the element's own parameters are checked by its plugin.
-    p.add("matrix", ParamType::Object, "rubber matrix layers of the comprehensive model (thick shell)")
-        .withDefault(json{{"type", "solid_shell"}});
+    // The solid-shell inverts in the crown's inner layer under inflation in this stack (between the
+    // radial ply and the -22 deg belt); the fully integrated hexahedron holds.
+    p.add("matrix", ParamType::Object, "rubber matrix layers of the comprehensive model")
+        .withDefault(json{{"type", "hex8_full"}});
     p.add("cord_shell", ParamType::Object, "cord shells of the comprehensive model (fully integrated)")
         .withDefault(json{{"type", "shell_full"}});
     p.add("laminate_shell", ParamType::Object, "layered composite shells of the simplified model")

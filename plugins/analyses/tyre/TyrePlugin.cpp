@@ -13,8 +13,8 @@ void registerAll(tyrelab::Registrar& r)
 {
     using namespace tyrelab::tyre;
     r.add<TyreMeshSource>(tyrelab::ComponentKind::MeshSource, "tyre",
-                          "radial tyre from its size code and shape parameters: comprehensive (solid-shell matrix + "
-                          "cord shells) or simplified (layered composite shells) model, tread, bead fillers, rigid rim",
+                          "radial tyre from its size code and shape parameters: comprehensive (rubber-matrix "
+                          "solids + cord shells) or simplified (layered composite shells) model, tread, bead fillers, rigid rim",
                           TyreMeshSource::params());
     r.add<TyreBuild>(tyrelab::ComponentKind::Analysis, "tyre.build",
                      "generate a tyre and write it (tyre.vtu, model.json) with its counts, masses and mesh checks",
