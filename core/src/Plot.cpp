@@ -47,6 +47,8 @@ bool renderPlot(const LinePlot& plot, const std::filesystem::path& png, const Lo
            << "set ylabel " << label(plot.ylabel) << "\n";
         if (plot.logX) gp << "set logscale x\n";
         if (plot.logY) gp << "set logscale y\n";
+        if (plot.equalAxes) gp << "set size ratio -1\n";
+        if (!plot.colourLabel.empty()) gp << "set cblabel " << label(plot.colourLabel) << "\nset palette rgb 33,13,10\n";
         bool right = false;
         for (const auto& s : plot.series) right = right || s.rightAxis;
         if (right) gp << "set y2label " << label(plot.y2label) << "\nset y2tics\nset ytics nomirror\n";
@@ -57,9 +59,12 @@ bool renderPlot(const LinePlot& plot, const std::filesystem::path& png, const Lo
             std::string y = "column(" + quoted(s.y) + ")";
             if (!s.whereColumn.empty())
                 y = "(column(" + quoted(s.whereColumn) + ") == " + formatNumber(s.whereValue) + " ? " + y + " : NaN)";
-            gp << (i ? ", \\\n     " : "") << quoted(rel.string()) << " using (column(" << quoted(s.x) << ")):(" << y
-               << ") with " << (s.points ? "points pointsize 1.2" : "lines lw 2") << (s.rightAxis ? " axes x1y2" : "")
-               << " title " << label(s.title);
+            gp << (i ? ", \\\n     " : "") << quoted(rel.string()) << " using (column(" << quoted(s.x) << ")):(" << y << ")";
+            if (!s.colour.empty())
+                gp << ":(column(" << quoted(s.colour) << ")) with points pointtype 7 pointsize 1.5 palette";
+            else
+                gp << " with " << (s.points ? "points pointsize 1.2" : "lines lw 2");
+            gp << (s.rightAxis ? " axes x1y2" : "") << " title " << label(s.title);
         }
         gp << "\n";
     }

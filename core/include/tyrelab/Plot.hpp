@@ -17,12 +17,15 @@ struct PlotSeries {
     bool points = false;      // markers only (measured data) instead of lines
     std::string whereColumn;  // if set, only rows whose whereColumn equals whereValue
     double whereValue = 0.0;
+    std::string colour;       // if set, markers coloured by this column (a map: a footprint's pressure)
 };
 
 struct LinePlot {
     std::string title, xlabel, ylabel, y2label;
     std::vector<PlotSeries> series;
     bool logX = false, logY = false;
+    bool equalAxes = false;  // one unit the same length on both axes (a map)
+    std::string colourLabel;  // the colour bar's label, for series with a colour column
 };
 
 // Writes <png without extension>.gp and runs gnuplot on it. Returns false (with a warning,

@@ -21,7 +21,10 @@
 // (new virtual functions), contact interfaces.
 // 3: element formulations name their fully integrated variant, contacts report their
 // constraints (eigen analyses).
-#define TYRELAB_ABI_MAJOR 4
+// 4: rotational degrees of freedom (dofsPerNode, lumped rotary inertia, moments in BlockStep).
+// 5: meshes carry node ties, mesh sources propose parts (a new virtual function), plots colour
+// markers by a column (new members of PlotSeries and LinePlot).
+#define TYRELAB_ABI_MAJOR 5
 #define TYRELAB_ABI_MINOR 0
 
 namespace tyrelab {

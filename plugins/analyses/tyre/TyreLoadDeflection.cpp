@@ -216,6 +216,22 @@ void TyreLoadDeflection::run(RunContext& ctx)
         plot.series.push_back({ctx.outputDir / "load_deflection.csv", "deflection[m]", "published_load[N]",
                                "published polynomial", false, false});
         renderPlot(plot, ctx.outputDir / "load_deflection.png", ctx.log);
+        // The footprint of every computed state: the contact nodes seen from below, coloured by pressure.
+        for (std::size_t k = 0; k < deflections_.size(); ++k) {
+            const auto footprint = dir / ("footprint_road_" + stepName(k) + ".csv");
+            if (!std::filesystem::exists(footprint)) continue;
+            LinePlot map;
+            map.title = "Footprint at F_z = " + formatNumber(std::round(force[k + 1])) + " N (deflection " +
+                        formatNumber(std::round(1e4 * defl[k + 1]) / 10.0) + " mm, " + formatNumber(pressure_ * 1e-3) + " kPa)";
+            map.xlabel = "x (forward) [m]";
+            map.ylabel = "y (axle) [m]";
+            map.equalAxes = true;
+            map.colourLabel = "contact pressure [Pa]";
+            PlotSeries nodes{footprint, "x[m]", "y[m]", "contact nodes"};
+            nodes.colour = "pressure[Pa]";
+            map.series.push_back(nodes);
+            renderPlot(map, ctx.outputDir / ("footprint_" + stepName(k) + ".png"), ctx.log);
+        }
     }
 }
 
