@@ -2,12 +2,12 @@
 
 #include "TyreInspection.hpp"
 
+#include "tyrelab/EngineRun.hpp"
 #include "tyrelab/Material.hpp"
 #include "tyrelab/VtkXml.hpp"
 
 #include <array>
 #include <cmath>
-#include <fstream>
 
 namespace tyrelab::tyre {
 
@@ -129,8 +129,7 @@ void TyreBuild::run(RunContext& ctx)
     for (const auto& [name, m] : masses.items())
         if (name != "rim") tyreMass += m.get<double>();
     const ElementQuality quality = inspectElements(mesh);
-    const TyreDimensions dims =
-        measureTyre(mesh, mesh.coordinates, sidewallFaceOffset(source_.options().model, source_.shape()));
+    const TyreDimensions dims = unloadedDimensions(mesh, source_.options().model, source_.shape());
 
     // Nodes of the rim's own part are not the tyre's.
     std::vector<char> tyreNode(mesh.nodeCount(), 0);
@@ -197,9 +196,7 @@ void TyreBuild::run(RunContext& ctx)
     json modelConfig = model;
     modelConfig["mesh"] = tyreConfig_;
     modelConfig["mesh"]["type"] = "tyre";
-    std::ofstream out(ctx.outputDir / "model.json");
-    out << modelConfig.dump(2) << '\n';
-    if (!out) throw InputError((ctx.outputDir / "model.json").string() + ": cannot write");
+    writeJson(ctx.outputDir / "model.json", modelConfig);
     ctx.log.info("tyre " + source_.size().code + ": " + std::to_string(tyreNodes) + " nodes, " +
                  std::to_string(hexes + quads - rimElements) + " elements, " + std::to_string(mesh.ties.size()) +
                  " tied nodes, tyre mass " + std::to_string(tyreMass) + " kg");

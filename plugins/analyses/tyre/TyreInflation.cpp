@@ -17,8 +17,7 @@ ParamSet TyreInflation::params()
 
 TyreInflation::TyreInflation(const ConfigNode& node, const Registry& registry) : source_(node["tyre"])
 {
-    const fe::Mesh mesh = source_.build();
-    initial_ = measureTyre(mesh, mesh.coordinates, sidewallFaceOffset(source_.options().model, source_.shape()));
+    initial_ = unloadedDimensions(source_.build(), source_.options().model, source_.shape());
     TyreTestConfig c = tyreTestConfig(source_, node["tyre"].value(), node, source_.size().outerRadius() + kRoadClearance);
     engine_.emplace(node, registry, std::move(c.analysis), std::move(c.plugins));
 }

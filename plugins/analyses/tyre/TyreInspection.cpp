@@ -155,4 +155,9 @@ TyreDimensions measureTyre(const fe::Mesh& mesh, std::span<const double> x, doub
     return d;
 }
 
+TyreDimensions unloadedDimensions(const fe::Mesh& mesh, TyreModel model, const TyreShape& shape)
+{
+    return measureTyre(mesh, mesh.coordinates, sidewallFaceOffset(model, shape));
+}
+
 }  // namespace tyrelab::tyre

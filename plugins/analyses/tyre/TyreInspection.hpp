@@ -28,5 +28,7 @@ struct TyreDimensions {
     double outerRadius = 0.0, sectionWidth = 0.0;
 };
 TyreDimensions measureTyre(const fe::Mesh& mesh, std::span<const double> x, double faceOffset);
+// The same of the generated, undeformed tyre.
+TyreDimensions unloadedDimensions(const fe::Mesh& mesh, TyreModel model, const TyreShape& shape);
 
 }  // namespace tyrelab::tyre

@@ -92,8 +92,7 @@ TyreLoadDeflection::TyreLoadDeflection(const ConfigNode& node, const Registry& r
             throw node["loads"].fail("a load of " + formatNumber(loads_.back()) + " N would bottom the tyre out (a deflection of about " +
                                      formatNumber(deflections_.back()) + " m; at most " + formatNumber(limit) + " m)");
     }
-    const fe::Mesh mesh = source_.build();
-    initial_ = measureTyre(mesh, mesh.coordinates, sidewallFaceOffset(source_.options().model, source_.shape()));
+    initial_ = unloadedDimensions(source_.build(), source_.options().model, source_.shape());
 
     const double unloaded = source_.size().outerRadius();
     TyreTestConfig c = tyreTestConfig(source_, node["tyre"].value(), node, unloaded + kRoadClearance);
