@@ -23,8 +23,8 @@ void registerAll(tyrelab::Registrar& r)
                          "the tyre inflated on its held rim (static): outer radius, section width and their growth",
                          TyreInflation::params());
     r.add<TyreLoadDeflection>(tyrelab::ComponentKind::Analysis, "tyre.load_deflection",
-                              "the inflated tyre pressed on a rigid road by rim loads (static): deflection, contact "
-                              "patch and pressures per load, beside the published curve",
+                              "the inflated tyre on its held rim pressed by a rising rigid road (static steps): "
+                              "deflection, contact patch, pressures and footprint per load, beside the published curve",
                               TyreLoadDeflection::params());
 }
 
