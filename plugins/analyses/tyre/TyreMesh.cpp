@@ -153,6 +153,7 @@ fe::Mesh buildTyreMesh(const TyreSize& size, const TyreShape& s, const TyreConto
     const int base = full ? Outer : Inner;  // the row the tread and the fillers stand on
     for (int i = 0; i < kStations; ++i) {
         const MeridianPoint p = stationAt(contour, i);
+        const double baseOffset = full ? layer(i, true) : 0.0;  // of the row the tread and fillers stand on
         if (full) {
             b.addRing(Inner, i, p, -layer(i, false));
             b.addRing(Middle, i, p, 0.0);
@@ -162,13 +163,11 @@ fe::Mesh buildTyreMesh(const TyreSize& size, const TyreShape& s, const TyreConto
         }
         if (refinedStation(i)) {
             // Full over the crown, tapering to shoulder_tread over the shoulder.
-            const double baseOffset = full ? layer(i, true) : 0.0;
             const double f = (i == kFirstRefined || i == kLastRefined) ? s.shoulderTread : 1.0;
             b.addRing(TreadCapBase, i, p, baseOffset + f * (treadTop - s.treadDepth - baseOffset));
             b.addRing(TreadTop, i, p, baseOffset + f * (treadTop - baseOffset));
         }
         if (i <= 1 || i >= kStations - 2) {
-            const double baseOffset = full ? layer(i, true) : 0.0;
             b.addRing(FillerMiddle, i, p, 0.5 * (baseOffset + fillerTop));
             b.addRing(FillerTop, i, p, fillerTop);
         }
