@@ -107,6 +107,9 @@ TEST_CASE("tyre tests: bad input exits 2 naming the value, before any output")
                           Case{{{"pressure", 0.0}}, "/analysis/pressure"},
                           Case{{{"loads", {20e3, 10e3}}}, "loads must increase"},
                           Case{{{"loads", {10e3, 400e3}}}, "bottom the tyre out"},
+                          Case{{{"deflections", {0.01, 0.2}}}, "/analysis/deflections"},
+                          Case{{{"deflections", {0.02, 0.01}}}, "deflections must increase"},
+                          Case{{{"loads", {10e3}}, {"deflections", {0.01}}}, "not both"},
                           Case{{{"road", {{"surface", "ice"}}}}, "/analysis/road/surface"},
                           Case{{{"road", {{"surface", {{"static", 0.3}, {"dynamic", 0.5}}}}}}, "exceeds the static"}}) {
         json a = base;
