@@ -117,7 +117,7 @@ void TyreBuild::run(RunContext& ctx)
     }
     for (const auto& [name, set] : mesh.elementSets)
         if (name.rfind("region_", 0) == 0) byRegion[name] = set.size();
-    const long long rimElements = static_cast<long long>(mesh.elementSets.at("rim").size());
+    const long long rimElements = static_cast<long long>(mesh.elementSets.at(kRimPart).size());
     counts["hex8"] = hexes - rimElements;
     counts["quad4"] = quads;
     counts["rim"] = rimElements;
@@ -127,15 +127,11 @@ void TyreBuild::run(RunContext& ctx)
     const json masses = partMasses(mesh, model["parts"], ctx.registry, "tyre.build");
     double tyreMass = 0.0;
     for (const auto& [name, m] : masses.items())
-        if (name != "rim") tyreMass += m.get<double>();
+        if (name != kRimPart) tyreMass += m.get<double>();
     const ElementQuality quality = inspectElements(mesh);
     const TyreDimensions dims = unloadedDimensions(mesh, source_.options().model, source_.shape());
 
-    // Nodes of the rim's own part are not the tyre's.
-    std::vector<char> tyreNode(mesh.nodeCount(), 0);
-    for (const auto& blk : mesh.blocks)
-        if (blk.name != "rim")
-            for (std::int32_t n : blk.connectivity) tyreNode[n] = 1;
+    const std::vector<char> tyreNode = tyreNodeMask(mesh);
     const long long tyreNodes = std::count(tyreNode.begin(), tyreNode.end(), char(1));
 
     auto& s = ctx.summary;
@@ -146,7 +142,7 @@ void TyreBuild::run(RunContext& ctx)
     s["element_counts"] = counts;
     s["ties"] = mesh.ties.size();
     s["mass_tyre"] = tyreMass;
-    s["mass_rim"] = masses["rim"];
+    s["mass_rim"] = masses[kRimPart];
     s["mass_by_part"] = masses;
     s["free_edges"] = countFreeEdges(mesh);
     s["inverted_elements"] = quality.inverted;
@@ -164,7 +160,7 @@ void TyreBuild::run(RunContext& ctx)
     std::vector<std::vector<int>> regionOf(mesh.blocks.size());
     for (std::size_t b = 0; b < mesh.blocks.size(); ++b) regionOf[b].assign(mesh.blocks[b].size(), 0);
     for (int r = 1; r <= kRegions; ++r) {
-        const std::string name = std::string("region_") + (r < 10 ? "0" : "") + std::to_string(r);
+        const std::string name = regionSetName(r);
         if (mesh.elementSets.count(name))
             for (const auto& ref : mesh.elementSets.at(name)) regionOf[ref.block][ref.element] = r;
     }

@@ -12,7 +12,7 @@ namespace {
 using Edge = std::pair<std::int32_t, std::int32_t>;
 Edge edge(std::int32_t a, std::int32_t b) { return a < b ? Edge{a, b} : Edge{b, a}; }
 
-bool isRim(const fe::Mesh& mesh, std::size_t block) { return mesh.blocks[block].name == "rim"; }
+bool isRim(const fe::Mesh& mesh, std::size_t block) { return mesh.blocks[block].name == kRimPart; }
 
 std::array<double, 3> at(const fe::Mesh& m, std::int32_t n)
 {
@@ -135,29 +135,23 @@ ElementQuality inspectElements(const fe::Mesh& mesh)
     return q;
 }
 
-TyreDimensions measureTyre(const fe::Mesh& mesh, std::span<const double> x, double faceOffset)
+TyreDimensions unloadedDimensions(const fe::Mesh& mesh, TyreModel model, const TyreShape& shape)
 {
-    TyreDimensions d;
-    std::vector<char> tyre(mesh.nodeCount(), 0), tread(mesh.nodeCount(), 0);
-    for (const auto& blk : mesh.blocks)
-        if (blk.name != "rim")
-            for (std::int32_t n : blk.connectivity) tyre[n] = 1;
+    std::vector<char> tread(mesh.nodeCount(), 0);
     for (const auto& f : mesh.faceSets.at("tread")) {
         const auto& blk = mesh.blocks[f.block];
         for (int k : fe::cellFaces(blk.topology)[f.face]) tread[blk.nodes(f.element)[k]] = 1;
     }
+    const std::vector<char> tyre = tyreNodeMask(mesh);
+    const auto& x = mesh.coordinates;
+    TyreDimensions d;
     double half = 0.0;
     for (std::size_t n = 0; n < mesh.nodeCount(); ++n) {
         if (tyre[n]) half = std::max(half, std::abs(x[3 * n + 1]));
         if (tread[n]) d.outerRadius = std::max(d.outerRadius, std::hypot(x[3 * n], x[3 * n + 2]));
     }
-    d.sectionWidth = 2.0 * (half + faceOffset);
+    d.sectionWidth = 2.0 * (half + sidewallFaceOffset(model, shape));
     return d;
-}
-
-TyreDimensions unloadedDimensions(const fe::Mesh& mesh, TyreModel model, const TyreShape& shape)
-{
-    return measureTyre(mesh, mesh.coordinates, sidewallFaceOffset(model, shape));
 }
 
 }  // namespace tyrelab::tyre

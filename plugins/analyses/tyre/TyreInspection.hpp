@@ -7,7 +7,6 @@
 
 #include "tyrelab/fe/Mesh.hpp"
 
-#include <span>
 #include <string>
 
 namespace tyrelab::tyre {
@@ -23,12 +22,11 @@ struct ElementQuality {
 ElementQuality inspectElements(const fe::Mesh& mesh);
 
 // Outer radius (largest distance of a tread node from the axle, y) and section width (twice
-// the largest |y| of a tyre node plus `faceOffset`) at positions x (3 per node).
+// the largest |y| of a tyre node plus the distance to the sidewall's outer face) of the
+// generated, undeformed tyre.
 struct TyreDimensions {
     double outerRadius = 0.0, sectionWidth = 0.0;
 };
-TyreDimensions measureTyre(const fe::Mesh& mesh, std::span<const double> x, double faceOffset);
-// The same of the generated, undeformed tyre.
 TyreDimensions unloadedDimensions(const fe::Mesh& mesh, TyreModel model, const TyreShape& shape);
 
 }  // namespace tyrelab::tyre

@@ -10,21 +10,27 @@
 
 namespace tyrelab::tyre {
 
+namespace {
+
+// A1(P) [kN/m] and A2(P) [kN/m^2] of the fit F_z = A2 d^2 + A1 d, P in kPa.
+std::pair<double, double> publishedCoefficients(double pressure)
+{
+    const double p = pressure * 1e-3;
+    return {1.951e-4 * p * p + 0.314 * p + 244.897, -6.805e-6 * p * p * p + 1.225e-2 * p * p + 1.311 * p + 620.764};
+}
+
+}  // namespace
+
 double publishedLoad(double pressure, double d)
 {
-    // F_z = A2 d^2 + A1 d, with P in kPa, d in m, F in kN (the reference tyre's fit).
-    const double p = pressure * 1e-3;
-    const double a1 = 1.951e-4 * p * p + 0.314 * p + 244.897;
-    const double a2 = -6.805e-6 * p * p * p + 1.225e-2 * p * p + 1.311 * p + 620.764;
+    const auto [a1, a2] = publishedCoefficients(pressure);
     return 1e3 * (a2 * d * d + a1 * d);
 }
 
 double publishedDeflection(double pressure, double load)
 {
-    const double p = pressure * 1e-3, f = load * 1e-3;
-    const double a1 = 1.951e-4 * p * p + 0.314 * p + 244.897;
-    const double a2 = -6.805e-6 * p * p * p + 1.225e-2 * p * p + 1.311 * p + 620.764;
-    return (-a1 + std::sqrt(a1 * a1 + 4.0 * a2 * f)) / (2.0 * a2);
+    const auto [a1, a2] = publishedCoefficients(pressure);
+    return (-a1 + std::sqrt(a1 * a1 + 4.0 * a2 * load * 1e-3)) / (2.0 * a2);
 }
 
 ParamSet TyreLoadDeflection::params()

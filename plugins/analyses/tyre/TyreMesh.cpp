@@ -67,10 +67,7 @@ public:
         b.ids.push_back(++elements_);
         const fe::ElementRef ref{it->second, static_cast<std::int32_t>(b.size() - 1)};
         mesh_.elementSets[part].push_back(ref);
-        if (region > 0) {
-            const std::string name = std::string("region_") + (region < 10 ? "0" : "") + std::to_string(region);
-            mesh_.elementSets[name].push_back(ref);
-        }
+        if (region > 0) mesh_.elementSets[regionSetName(region)].push_back(ref);
         return ref;
     }
 
@@ -112,6 +109,17 @@ MeridianPoint stationAt(const TyreContour& contour, int i)
 }
 
 }  // namespace
+
+std::string regionSetName(int region) { return std::string("region_") + (region < 10 ? "0" : "") + std::to_string(region); }
+
+std::vector<char> tyreNodeMask(const fe::Mesh& mesh)
+{
+    std::vector<char> tyre(mesh.nodeCount(), 0);
+    for (const auto& blk : mesh.blocks)
+        if (blk.name != kRimPart)
+            for (std::int32_t n : blk.connectivity) tyre[n] = 1;
+    return tyre;
+}
 
 bool hasCap(const TyreShape& shape, int region)
 {
@@ -252,7 +260,7 @@ fe::Mesh buildTyreMesh(const TyreSize& size, const TyreShape& s, const TyreConto
             }
     for (int l = 0; l < lateral; ++l)
         for (int j = 0; j < o.sectors; ++j)
-            b.add("rim", CellTopology::Hex8,
+            b.add(kRimPart, CellTopology::Hex8,
                   {rimNode(0, l, j), rimNode(0, l + 1, j), rimNode(0, l + 1, j + 1), rimNode(0, l, j + 1),
                    rimNode(1, l, j), rimNode(1, l + 1, j), rimNode(1, l + 1, j + 1), rimNode(1, l, j + 1)},
                   0);

@@ -46,6 +46,14 @@ struct TyreMeshOptions {
     double rimDensity = 7860.0;   // [kg/m^3]
 };
 
+// The element set of a region 1-14: "region_01" ... "region_14".
+std::string regionSetName(int region);
+
+// The block of the rim's own elements; every other block is the tyre's.
+inline constexpr const char* kRimPart = "rim";
+// Per node: 1 if an element of the tyre (not of the rim) uses it.
+std::vector<char> tyreNodeMask(const fe::Mesh& mesh);
+
 // Whether the tread of a region (9-14) has its cap (no groove cuts it).
 bool hasCap(const TyreShape& shape, int region);
 
@@ -56,7 +64,8 @@ double sidewallFaceOffset(TyreModel model, const TyreShape& shape);
 fe::Mesh buildTyreMesh(const TyreSize& size, const TyreShape& shape, const TyreContour& contour,
                        const TyreMeshOptions& options);
 
-// The rim barrel's radial thickness that gives its mass.
+// The rim barrel's radial thickness that gives its mass (NaN when the mass does not fit inside
+// the rim radius).
 double rimThickness(const TyreSize& size, const TyreShape& shape, const TyreMeshOptions& options);
 
 }  // namespace tyrelab::tyre

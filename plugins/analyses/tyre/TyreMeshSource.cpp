@@ -4,7 +4,7 @@
 
 #include "tyrelab/Format.hpp"
 
-#include <numbers>
+#include <cmath>
 #include <stdexcept>
 
 namespace tyrelab::tyre {
@@ -51,9 +51,7 @@ TyreMeshSource::TyreMeshSource(const ConfigNode& node)
                                            ": the refined nodes of the seam are tied between coarse ones");
     options_.rimMass = node.number("rim_mass");
     options_.rimDensity = materials_["rim"]["density"].get<double>();
-    const double rimSpace = size_.rimRadius() * size_.rimRadius() -
-                            options_.rimMass / (options_.rimDensity * std::numbers::pi * shape_.rimWidth);
-    if (!(rimSpace > 0.0)) throw node["rim_mass"].fail("a rim of " + formatNumber(options_.rimMass) + " kg does not fit inside the rim radius");
+    if (!std::isfinite(rimThickness(size_, shape_, options_))) throw node["rim_mass"].fail("a rim of " + formatNumber(options_.rimMass) + " kg does not fit inside the rim radius");
     try {
         contour_.emplace(size_, shape_);
     } catch (const std::invalid_argument& e) {
