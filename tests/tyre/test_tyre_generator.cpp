@@ -233,7 +233,15 @@ TEST_CASE("tyre.build: bad input exits 2 naming the value, and writes nothing")
                           Case{"analysis.tyre.shape.crown_width=0.4", "crown width"},
                           Case{"analysis.tyre.shape.grooves=[9,10,11,12,13,14]", "no rib"},
                           Case{"analysis.tyre.materials.tread_cap.C10=-1", "/analysis/tyre/materials/tread_cap/C10"},
-                          Case{"analysis.tyre.shape.tread_dpeth=0.01", "did you mean 'tread_depth'"}}) {
+                          Case{"analysis.tyre.shape.tread_dpeth=0.01", "did you mean 'tread_depth'"},
+                          Case{"analysis.tyre.rim_mass=2000", "/analysis/tyre/rim_mass: a rim of 2000 kg does not fit"},
+                          Case{"analysis.tyre.shape.grooves=[11,11]", "named twice"},
+                          Case{"analysis.tyre.shape.bead_height=0.2", "/analysis/tyre/shape/bead_height"},
+                          Case{"analysis.tyre.shape.bead_inset=0.2", "/analysis/tyre/shape/bead_inset"},
+                          Case{"analysis.tyre.shape.crown_radius=0.1", "/analysis/tyre/shape/crown_radius"},
+                          Case{"analysis.tyre.shape.tread_depth=0.2", "leave no sidewall"},
+                          Case{"analysis.tyre.shape.shoulder_length=0.3", "no room for sidewall regions 2-8"},
+                          Case{"analysis.tyre.shape.max_width_height=0.8", "maximum width above the crown edge"}}) {
         CAPTURE(c.set);
         const auto r = test::runCli(run + "--set '" + c.set + "'");
         CHECK(r.code == 2);

@@ -111,7 +111,8 @@ TEST_CASE("tyre tests: bad input exits 2 naming the value, before any output")
                           Case{{{"deflections", {0.02, 0.01}}}, "deflections must increase"},
                           Case{{{"loads", {10e3}}, {"deflections", {0.01}}}, "not both"},
                           Case{{{"road", {{"surface", "ice"}}}}, "/analysis/road/surface"},
-                          Case{{{"road", {{"surface", {{"static", 0.3}, {"dynamic", 0.5}}}}}}, "exceeds the static"}}) {
+                          Case{{{"road", {{"surface", {{"static", 0.3}, {"dynamic", 0.5}}}}}}, "exceeds the static"},
+                          Case{{{"road", {{"surface", {{"static", 0.3}, {"kinetic", 0.2}}}}}}, "/analysis/road/surface/kinetic"}}) {
         json a = base;
         a.merge_patch(c.patch);
         CAPTURE(c.patch.dump());

@@ -96,12 +96,19 @@ TyreShape TyreShape::from(const ConfigNode& n, const TyreSize& size)
     s.beltCord = n.number("belt_cord");
     s.beltAngleDeg = n.number("belt_angle_deg");
 
-    if (!(s.rimWidth < w)) throw n.fail("the rim width " + formatNumber(s.rimWidth) + " m must be below the section width " + formatNumber(w) + " m");
-    if (!(s.crownWidth < w)) throw n.fail("the crown width " + formatNumber(s.crownWidth) + " m must be below the section width " + formatNumber(w) + " m");
+    // A check fails at its key when the user gave it, else at "shape" (a default from the size).
+    auto at = [&](const char* key) { return n.has(key) ? n[key] : n; };
+    if (!(s.rimWidth < w))
+        throw at("rim_width").fail("the rim width " + formatNumber(s.rimWidth) + " m must be below the section width " +
+                                   formatNumber(w) + " m");
+    if (!(s.crownWidth < w))
+        throw at("crown_width").fail("the crown width " + formatNumber(s.crownWidth) +
+                                     " m must be below the section width " + formatNumber(w) + " m");
     if (!(s.crownRadius > 0.5 * s.crownWidth))
-        throw n.fail("the crown radius " + formatNumber(s.crownRadius) + " m must exceed half the crown width");
-    if (!(s.beadHeight < 0.4 * h)) throw n.fail("the bead height " + formatNumber(s.beadHeight) + " m must be below 0.4 x the section height");
-    if (!(s.beadInset < 0.5 * s.rimWidth)) throw n.fail("the bead inset must be below half the rim width");
+        throw at("crown_radius").fail("the crown radius " + formatNumber(s.crownRadius) + " m must exceed half the crown width");
+    if (!(s.beadHeight < 0.4 * h))
+        throw at("bead_height").fail("the bead height " + formatNumber(s.beadHeight) + " m must be below 0.4 x the section height");
+    if (!(s.beadInset < 0.5 * s.rimWidth)) throw at("bead_inset").fail("the bead inset must be below half the rim width");
     const double tread = s.treadDepth + s.treadBase + 0.5 * s.crownStack();
     if (!(tread < 0.5 * h)) throw n.fail("tread and crown stack (" + formatNumber(tread) + " m) leave no sidewall");
     return s;
