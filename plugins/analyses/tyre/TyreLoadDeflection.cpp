@@ -62,7 +62,7 @@ std::vector<double> increasing(const ConfigNode& list, const char* what)
     return v;
 }
 
-// Monotone cubic (Fritsch-Carlson) through (x_i, y_i), x increasing, at x.
+// Monotone cubic (Fritsch and Carlson, SIAM J. Numer. Anal. 17, 1980) through (x_i, y_i), x increasing, at x.
 double monotoneCubic(const std::vector<double>& x, const std::vector<double>& y, double at)
 {
     const std::size_t n = x.size();

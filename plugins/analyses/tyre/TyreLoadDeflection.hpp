@@ -22,7 +22,8 @@
 namespace tyrelab::tyre {
 
 // The published static load-deflection polynomial of the 295/75R22.5 reference tyre at
-// pressure p [Pa]: F_z [N] at deflection d [m] (valid 345-1172 kPa), and its inverse.
+// pressure p [Pa] (Chae 2006, docs/tyre.md "Sources"): F_z [N] at deflection d [m] (valid
+// 345-1172 kPa), and its inverse.
 double publishedLoad(double pressure, double deflection);
 double publishedDeflection(double pressure, double load);
 
