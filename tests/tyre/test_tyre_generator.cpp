@@ -29,10 +29,7 @@ fe::Mesh tyreMesh(const json& keys) { return TyreMeshSource(tyreNode(keys)).buil
 
 long long tyreNodes(const fe::Mesh& mesh)
 {
-    std::vector<char> used(mesh.nodeCount(), 0);
-    for (const auto& b : mesh.blocks)
-        if (b.name != "rim")
-            for (auto n : b.connectivity) used[n] = 1;
+    const auto used = tyreNodeMask(mesh);
     return std::count(used.begin(), used.end(), char(1));
 }
 
@@ -40,7 +37,7 @@ std::map<fe::CellTopology, long long> tyreElements(const fe::Mesh& mesh)
 {
     std::map<fe::CellTopology, long long> count;
     for (const auto& b : mesh.blocks)
-        if (b.name != "rim") count[b.topology] += static_cast<long long>(b.size());
+        if (b.name != kRimPart) count[b.topology] += static_cast<long long>(b.size());
     return count;
 }
 

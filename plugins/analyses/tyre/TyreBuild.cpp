@@ -94,7 +94,7 @@ json partMasses(const fe::Mesh& mesh, const json& parts, const Registry& registr
 ParamSet TyreBuild::params()
 {
     ParamSet p;
-    p.object("tyre", "the tyre: size, model, sectors, shape, materials (the \"tyre\" mesh source)", TyreMeshSource::params());
+    addTyreParam(p);
     return p;
 }
 

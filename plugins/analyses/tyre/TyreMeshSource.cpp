@@ -33,6 +33,12 @@ ParamSet TyreMeshSource::params()
     return p;
 }
 
+void addTyreParam(ParamSet& p)
+{
+    p.object("tyre", "the tyre: size, model, sectors, shape, materials (the \"tyre\" mesh source)", TyreMeshSource::params())
+        .withDefault(json::object());
+}
+
 TyreMeshSource::TyreMeshSource(const ConfigNode& node)
     : materials_(node["materials"].value()), formulations_(node["formulations"].value())
 {

@@ -16,6 +16,9 @@
 
 namespace tyrelab::tyre {
 
+// The "tyre" key of the tyre.* analyses: this source's object (default: the reference tyre).
+void addTyreParam(ParamSet& p);
+
 class TyreMeshSource : public fe::MeshSource {
 public:
     explicit TyreMeshSource(const ConfigNode& node);

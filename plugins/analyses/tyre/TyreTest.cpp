@@ -6,8 +6,7 @@ namespace tyrelab::tyre {
 
 void addTyreTestParams(ParamSet& p)
 {
-    p.object("tyre", "the tyre: size, model, sectors, shape, materials (the \"tyre\" mesh source)", TyreMeshSource::params())
-        .withDefault(json::object());
+    addTyreParam(p);
     p.number("pressure", "inflation pressure (gauge), a follower load on the cavity wall").inUnit("Pa").positive().withDefault(758e3);
     p.add("road", ParamType::Object, "road: {\"surface\": \"dry_asphalt\" | \"wet_asphalt\" | \"hard_snow\" | "
                                      "\"earth_road\"} or {\"surface\": {\"static\", \"dynamic\", \"decay\"}}")
